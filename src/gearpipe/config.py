@@ -1,0 +1,157 @@
+"""Typed configuration schema (Hydra structured configs) and the one `load()` helper.
+
+The dataclasses below are the schema: they are registered in Hydra's ConfigStore, so a
+misspelt key or a value of the wrong type fails when the configuration is composed.
+The *values* live in ``conf/`` (YAML), never here: the fields carry no defaults that
+matter (``MISSING`` where a value must come from ``conf/``). Units are SI except where the
+field name says otherwise (``n1`` in r/min, ``pressure_angle_deg`` in degrees).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from enum import Enum
+from pathlib import Path
+from typing import Any, Optional, Sequence
+
+from hydra.core.config_store import ConfigStore
+from omegaconf import MISSING, DictConfig, OmegaConf
+
+#: ``conf/`` of the source tree (the package is installed editable from it).
+CONF_DIR = Path(__file__).resolve().parents[2] / "conf"
+
+
+@dataclass
+class GearConfig:
+    z: int = MISSING  # number of teeth (-)
+    m: float = MISSING  # mass (kg)
+    J: float = MISSING  # polar moment of inertia about the mass centre (kg m^2)
+    rho: float = MISSING  # eccentricity of the mass centre (m)
+
+
+@dataclass
+class ShaftConfig:
+    ks: float = MISSING  # lateral (bending) stiffness at the gear (N/m)
+    kt: float = MISSING  # torsional stiffness between gear and driver/load (N m/rad)
+    xi_first: float = MISSING  # weight of the shaft's first bearing in the gear-point chord
+    #   (paper xi_2 on shaft I, xi_4 on shaft II) (-)
+    xi_second: float = MISSING  # weight of the second bearing (paper xi_1, xi_3) (-)
+
+
+@dataclass
+class BearingConfig:
+    Nb: int = MISSING  # number of rolling balls (-)
+    kb: float = MISSING  # Hertz contact stiffness (N/m^1.5)
+    R: float = MISSING  # outer race radius (m)
+    r: float = MISSING  # inner race radius (m)
+    gamma0: float = MISSING  # radial clearance (m)
+    mb: float = MISSING  # lumped mass of each bearing of the set (kg)
+    kbx: float = MISSING  # Table 1 "bearing stiffness": enters only the damping c_b (N/m)
+
+
+@dataclass
+class MeshConfig:
+    km: float = MISSING  # average mesh stiffness (N/m)
+    e_m: float = MISSING  # mean static transmission error (m)
+    e_r: float = MISSING  # amplitude of the static transmission error (m)
+    phi_e: float = MISSING  # phase of the transmission error (rad)
+
+
+@dataclass
+class DampingConfig:
+    xi_m: float = MISSING  # mesh damping ratio (-)
+    xi_s: float = MISSING  # shaft bending damping ratio (-)
+    xi_t: float = MISSING  # shaft torsional damping ratio (-)
+    xi_b: float = MISSING  # bearing damping ratio (-)
+
+
+@dataclass
+class ModelConfig:
+    n1: float = MISSING  # driving (shaft I) speed (r/min); n2 = n1 z1/z2
+    module: float = MISSING  # gear module (m)
+    pressure_angle_deg: float = MISSING  # pressure angle (deg)
+    g: float = MISSING  # gravitational acceleration, along -y (m/s^2)
+    Jd: float = MISSING  # driver inertia (kg m^2)
+    Jl: float = MISSING  # load inertia (kg m^2)
+    Td: float = MISSING  # input torque on the driver (N m)
+    Tl: Optional[float] = None  # load torque (N m); null: balances Td, Tl = Td rb2/rb1
+    gear1: GearConfig = field(default_factory=GearConfig)
+    gear2: GearConfig = field(default_factory=GearConfig)
+    shaft1: ShaftConfig = field(default_factory=ShaftConfig)
+    shaft2: ShaftConfig = field(default_factory=ShaftConfig)
+    bearing1: BearingConfig = field(default_factory=BearingConfig)  # set I: bearings 1, 2
+    bearing2: BearingConfig = field(default_factory=BearingConfig)  # set II: bearings 3, 4
+    mesh: MeshConfig = field(default_factory=MeshConfig)
+    damping: DampingConfig = field(default_factory=DampingConfig)
+
+
+class Method(Enum):
+    rk4 = "rk4"  # fixed-step classical Runge-Kutta, numba-compiled (the paper's method)
+    dop853 = "dop853"  # scipy.integrate.solve_ivp DOP853, adaptive (reference route)
+
+
+@dataclass
+class SolverConfig:
+    method: Method = MISSING
+    dt: float = MISSING  # RK4 step (s); for DOP853 the first step guess
+    t_end: float = MISSING  # end of the simulation (s)
+    t_keep: float = MISSING  # start of the kept (stored) window (s)
+    save_every: int = MISSING  # store every k-th RK4 step (-): sample interval dt*save_every
+    rtol: float = MISSING  # DOP853 relative tolerance (-)
+    atol: float = MISSING  # DOP853 absolute tolerance (m, rad, m/s, rad/s)
+    divergence_limit: float = MISSING  # any |coordinate| above this (m or rad) is divergence
+    progress: Optional[bool] = None  # progress bar; null: on when stderr is a terminal
+
+
+@dataclass
+class Config:
+    model: ModelConfig = field(default_factory=ModelConfig)
+    solver: SolverConfig = field(default_factory=SolverConfig)
+    output: Optional[str] = None  # NetCDF path; null: run.nc in Hydra's job directory
+
+
+def register() -> None:
+    """Register the schema in Hydra's ConfigStore (idempotent)."""
+    cs = ConfigStore.instance()
+    cs.store(name="config_schema", node=Config)
+    cs.store(group="model", name="model_schema", node=ModelConfig)
+    cs.store(group="solver", name="solver_schema", node=SolverConfig)
+
+
+register()
+
+
+def load(overrides: Sequence[str] = (), config_name: str = "config") -> DictConfig:
+    """Compose ``conf/<config_name>.yaml`` with Hydra overrides (``["model.n1=700"]``).
+
+    Raises Hydra's ``ConfigCompositionException`` / OmegaConf's ``ValidationError`` for an
+    unknown key or a value of the wrong type.
+    """
+    from hydra import compose, initialize_config_dir
+
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3", job_name="gearpipe"):
+        cfg = compose(config_name=config_name, overrides=list(overrides))
+    return cfg
+
+
+def load_model(overrides: Sequence[str] = ()) -> dict[str, Any]:
+    """The resolved model section of ``load(overrides)`` as plain Python types."""
+    return job_config(load(overrides))["model"]
+
+
+def job_config(cfg: DictConfig) -> dict[str, Any]:
+    """The part of a config that determines the data (model and solver), as plain types.
+
+    ``output`` (where the data goes) is left out so that the same physics written to two
+    places is the same data.
+    """
+    resolved = OmegaConf.to_container(cfg, resolve=True, enum_to_str=True)
+    assert isinstance(resolved, dict)
+    return {"model": resolved["model"], "solver": resolved["solver"]}
+
+
+def to_yaml(cfg: DictConfig | dict[str, Any]) -> str:
+    """Fully resolved configuration as YAML text (enums as their names)."""
+    if isinstance(cfg, DictConfig):
+        cfg = OmegaConf.to_container(cfg, resolve=True, enum_to_str=True)  # type: ignore[assignment]
+    return OmegaConf.to_yaml(OmegaConf.create(cfg))

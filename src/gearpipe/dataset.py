@@ -1,0 +1,145 @@
+"""One run as a self-describing xarray Dataset, and its atomic NetCDF write.
+
+Variables: the 16 coordinates of eq 14 (m or rad), their velocities ``<name>_dot``, the
+mesh force ``Fm`` and deflection ``delta``, and the ball forces on each inner ring
+``Fx1 .. Fy4`` (N), all along ``time`` (s). Scalar coordinates hold the parameters a sweep
+varies, so runs concatenate into a real parameter dimension. Global attributes hold the
+resolved configuration (YAML), the package version and the derived frequencies.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import os
+import tempfile
+from pathlib import Path
+from typing import Any, Mapping
+
+import numpy as np
+import xarray as xr
+
+from . import REFERENCE, __version__
+from . import kernel as K
+from .params import Derived
+
+_LONG = {
+    "theta_d": "torsional vibration angle of the driver",
+    "x1": "lateral displacement of the driving gear centre along x",
+    "y1": "lateral displacement of the driving gear centre along y (line of action)",
+    "theta1": "torsional vibration angle of the driving gear",
+    "x2": "lateral displacement of the driven gear centre along x",
+    "y2": "lateral displacement of the driven gear centre along y (line of action)",
+    "theta2": "torsional vibration angle of the driven gear",
+    "theta_l": "torsional vibration angle of the load",
+}
+for _i in range(1, 5):
+    _LONG[f"xb{_i}"] = f"displacement of bearing {_i} along x"
+    _LONG[f"yb{_i}"] = f"displacement of bearing {_i} along y"
+    _LONG[f"Fx{_i}"] = f"ball force on the inner ring of bearing {_i} along x"
+    _LONG[f"Fy{_i}"] = f"ball force on the inner ring of bearing {_i} along y"
+_LONG["Fm"] = "dynamic mesh force along the line of action, km delta + cm d(delta)/dt"
+_LONG["delta"] = "mesh deflection along the line of action (eq 3)"
+
+#: swept parameters stored as scalar coordinates: (name, path in model, units, long name)
+SCALAR_COORDS = (
+    ("n1", "n1", "r/min", "driving speed"),
+    ("rho1", "gear1.rho", "m", "eccentricity of the driving gear"),
+    ("rho2", "gear2.rho", "m", "eccentricity of the driven gear"),
+    ("gamma01", "bearing1.gamma0", "m", "radial clearance of bearing set I"),
+    ("gamma02", "bearing2.gamma0", "m", "radial clearance of bearing set II"),
+    ("Td", "Td", "N m", "input torque"),
+)
+_ENCODING = {"zlib": True, "complevel": 4, "shuffle": True}
+
+
+def _unit(name: str, velocity: bool = False) -> str:
+    base = "rad" if name.startswith("theta") else "m"
+    return base + "/s" if velocity else base
+
+
+def _lookup(model: Mapping[str, Any], path: str) -> Any:
+    node: Any = model
+    for part in path.split("."):
+        node = node[part]
+    return node
+
+
+def build(
+    times: np.ndarray,
+    states: np.ndarray,
+    forces: np.ndarray,
+    config: Mapping[str, Any],
+    config_yaml: str,
+    derived: Derived,
+    extra_attrs: Mapping[str, Any] | None = None,
+) -> xr.Dataset:
+    """Dataset of one run from the stored states (n, 32) and forces (n, NFORCE)."""
+    data: dict[str, Any] = {}
+    for i, name in enumerate(K.COORDS):
+        data[name] = ("time", states[:, i], {"units": _unit(name), "long_name": _LONG[name]})
+    for i, name in enumerate(K.COORDS):
+        data[f"{name}_dot"] = (
+            "time",
+            states[:, K.NDOF + i],
+            {"units": _unit(name, velocity=True), "long_name": "rate of " + _LONG[name]},
+        )
+    for i, name in enumerate(K.FORCE_NAMES):
+        data[name] = ("time", forces[:, i], {"units": "m" if name == "delta" else "N",
+                                             "long_name": _LONG[name]})  # fmt: skip
+    model = config["model"]
+    coords: dict[str, Any] = {
+        "time": ("time", times, {"units": "s", "long_name": "time since start of simulation",
+                                 "standard_name": "time"}),  # fmt: skip
+    }
+    for name, path, units, long_name in SCALAR_COORDS:
+        coords[name] = ((), float(_lookup(model, path)), {"units": units, "long_name": long_name})
+    d = derived
+    attrs: dict[str, Any] = {
+        "Conventions": "CF-1.10",
+        "title": "Coupled lateral-torsional vibration of a spur gear-rotor-bearing system",
+        "institution": "gearpipe",
+        "source": f"gearpipe {__version__}",
+        "gearpipe_version": __version__,
+        "references": REFERENCE,
+        "history": f"{_dt.datetime.now(_dt.timezone.utc).isoformat(timespec='seconds')}: "
+        f"created by gearpipe {__version__}",
+        "config": config_yaml,
+        "comment": "coordinates of eq 14 are vibrations about the rotation w t; "
+        "gravity along -y; y is the mesh line of action",
+        "f1_Hz": d.f1,
+        "f2_Hz": d.f2,
+        "f3_Hz": d.f3,
+        "f4_Hz": d.f4,
+        "fm_Hz": d.fm,
+        "frequencies_note": "f1, f2 rotational (n/60); f3, f4 variable-compliance of bearing "
+        "sets I, II (Nb w_cage / 2 pi); fm mesh (n1 z1/60); all in Hz",
+    }
+    if extra_attrs:
+        attrs.update(extra_attrs)
+    return xr.Dataset(data, coords=coords, attrs=attrs)
+
+
+def write(ds: xr.Dataset, path: str | os.PathLike[str]) -> Path:
+    """Write ``ds`` to NetCDF4 at ``path`` atomically (temporary file, then rename)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    encoding = {name: dict(_ENCODING) for name in ds.data_vars}
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    os.close(fd)
+    try:
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; give the file the usual mode
+        ds.to_netcdf(tmp, engine="netcdf4", format="NETCDF4", encoding=encoding)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+    return path
+
+
+def read(path: str | os.PathLike[str]) -> xr.Dataset:
+    """Load a run written by :func:`write` fully into memory (file closed)."""
+    with xr.open_dataset(path, engine="netcdf4") as ds:
+        return ds.load()

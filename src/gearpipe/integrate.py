@@ -1,0 +1,171 @@
+"""Time integration: fixed-step RK4 (compiled) and adaptive DOP853 (scipy), same grid.
+
+Both return the states on the storage grid t_k = k dt save_every restricted to the kept
+window [t_keep, t_end) (half-open, so an FFT of N samples has resolution 1/(t_end - t_keep)).
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from dataclasses import dataclass
+from typing import Callable, Optional
+
+import numpy as np
+
+from . import kernel as K
+
+
+class DivergenceError(RuntimeError):
+    """The solution left the physical range (non-finite or above the divergence limit)."""
+
+    def __init__(self, t: float, limit: float, coordinate: str = "a coordinate") -> None:
+        super().__init__(
+            f"the run diverged at t = {t:.6g} s ({coordinate} exceeded {limit:g} m or rad, "
+            "or became non-finite)"
+        )
+        self.t = t
+        self.coordinate = coordinate
+
+
+def _worst(s: np.ndarray) -> str:
+    """Name of the coordinate of a diverged state that is non-finite or largest."""
+    q = np.abs(np.asarray(s[: K.NDOF], dtype=float))
+    q = np.where(np.isfinite(q), q, np.inf)
+    return K.COORDS[int(np.argmax(q))]
+
+
+@dataclass(frozen=True)
+class Grid:
+    """Step and storage grid of a run: steps i = 0..n_steps, stored every save_every."""
+
+    dt: float  # step (s)
+    n_steps: int  # steps from t = 0 to t_end
+    save_every: int  # store every k-th step
+    first_saved: int  # index (in steps) of the first stored sample, k * j >= t_keep / dt
+
+    @property
+    def times(self) -> np.ndarray:
+        """Stored times (s)."""
+        idx = np.arange(self.first_saved, self.n_steps, self.save_every)
+        return idx * self.dt
+
+    @classmethod
+    def from_solver(cls, dt: float, t_end: float, t_keep: float, save_every: int) -> "Grid":
+        """Grid of a solver configuration; t_end and t_keep must be multiples of the
+        sampling interval dt save_every (raises ValueError naming the key otherwise)."""
+        h = dt * save_every
+        n_end = round(t_end / h)
+        n_keep = round(t_keep / h)
+        if not math.isclose(n_end * h, t_end, rel_tol=1e-9, abs_tol=1e-12):
+            raise ValueError(f"solver.t_end={t_end!r}: not a multiple of dt*save_every = {h:g} s")
+        if not math.isclose(n_keep * h, t_keep, rel_tol=1e-9, abs_tol=1e-12):
+            raise ValueError(f"solver.t_keep={t_keep!r}: not a multiple of dt*save_every = {h:g} s")
+        return cls(dt=dt, n_steps=n_end * save_every, save_every=save_every,
+                   first_saved=n_keep * save_every)  # fmt: skip
+
+
+def rk4(
+    s0: np.ndarray,
+    p: np.ndarray,
+    grid: Grid,
+    limit: float,
+    progress: Optional[bool] = None,
+    chunks: int = 50,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Classical RK4 from t = 0 with the compiled kernel; returns (times, states).
+
+    The integration runs in ``chunks`` calls of the compiled loop so that a progress bar
+    can advance between them (``progress=None``: on when stderr is a terminal).
+    Raises :class:`DivergenceError` with the time of blow-up.
+    """
+    s = np.array(s0, dtype=np.float64)
+    times = grid.times
+    out = np.empty((times.size, K.NSTATE))
+    k = grid.save_every
+    # steps to take: the transient up to the first stored sample (nothing stored), then
+    # whole storage intervals; the last stored sample is at t_end - dt k (half-open window)
+    n_stored_steps = max(times.size - 1, 0) * k
+    total = grid.first_saved + n_stored_steps
+    piece = max(k, (total // chunks) // k * k)
+    show = sys.stderr.isatty() if progress is None else progress
+    bar = None
+    if show:
+        from tqdm import tqdm
+
+        bar = tqdm(total=round(total * grid.dt, 6), unit="s", desc="RK4 (simulated time)",
+                   leave=False)  # fmt: skip
+    try:
+        i = 0
+        while i < grid.first_saved:
+            n = min(piece, grid.first_saved - i)
+            _advance(s, i, n, grid.dt, p, limit, 0, _NO_STORE)
+            i += n
+            if bar is not None:
+                bar.update(n * grid.dt)
+        if times.size:
+            out[0] = s
+        row = 1
+        while i < total:
+            n = min(piece, total - i)
+            _advance(s, i, n, grid.dt, p, limit, k, out[row : row + n // k])
+            row += n // k
+            i += n
+            if bar is not None:
+                bar.update(n * grid.dt)
+    finally:
+        if bar is not None:
+            bar.close()
+    return times, out
+
+
+_NO_STORE = np.empty((0, K.NSTATE))
+
+
+def _advance(s: np.ndarray, i0: int, n: int, dt: float, p: np.ndarray, limit: float,
+             save_every: int, out: np.ndarray) -> None:  # fmt: skip
+    bad = K.rk4_steps(s, i0, n, dt, p, limit, save_every, out)
+    if bad >= 0:
+        raise DivergenceError(bad * dt, limit, _worst(s))
+
+
+def dop853(
+    s0: np.ndarray,
+    p: np.ndarray,
+    grid: Grid,
+    limit: float,
+    rtol: float,
+    atol: float,
+    fun: Optional[Callable[[float, np.ndarray], np.ndarray]] = None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """scipy ``solve_ivp`` DOP853 from t = 0, sampled on the same grid as RK4.
+
+    ``fun`` defaults to the compiled right-hand side; pass e.g.
+    ``lambda t, s: reference.rhs(t, s, p)`` for the plain numpy one.
+    """
+    from scipy.integrate import solve_ivp
+
+    if fun is None:
+        buf = np.empty(K.NSTATE)
+
+        def fun(t: float, s: np.ndarray) -> np.ndarray:
+            K.rhs(t, s, p, buf)
+            return buf.copy()
+
+    def blow_up(t: float, s: np.ndarray) -> float:
+        q = np.abs(s[: K.NDOF])
+        return limit - (q.max() if np.all(np.isfinite(q)) else np.inf)
+
+    blow_up.terminal = True  # type: ignore[attr-defined]
+    times = grid.times
+    t_end = grid.n_steps * grid.dt
+    sol = solve_ivp(fun, (0.0, t_end), np.asarray(s0, float), method="DOP853", t_eval=times,
+                    rtol=rtol, atol=atol, first_step=grid.dt, events=blow_up)  # fmt: skip
+    if sol.status == 1 or (sol.y.size and not np.all(np.isfinite(sol.y))):
+        hit = sol.t_events is not None and sol.t_events[0].size > 0
+        t_bad = float(sol.t_events[0][0]) if hit else float(sol.t[-1])
+        state = sol.y_events[0][0] if hit else sol.y[:, -1]
+        raise DivergenceError(t_bad, limit, _worst(state))
+    if sol.status != 0:
+        raise RuntimeError(f"DOP853 failed: {sol.message}")
+    return times, sol.y.T.copy()

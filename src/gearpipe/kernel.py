@@ -1,0 +1,287 @@
+"""The numba kernel: bearing and mesh forces, the right-hand side and the RK4 loop.
+
+This is the only compiled module and it does no I/O. Everything it needs arrives as
+arguments: the state ``s`` (32 floats: the 16 coordinates of eq 14, then their velocities)
+and the packed parameter array ``p`` whose layout is defined here (``P_*`` indices), so
+that numba's on-disk cache can never hold a kernel compiled against another layout.
+
+Equations of motion (Lagrange, see ``docs/model.md``): with phi1 = w1 t + theta1 and
+phi2 = w2 t + theta2 the gear mass centres are at
+
+    G1 = (x1 + rho1 cos phi1, y1 - rho1 sin phi1),  G2 = (x2 + rho2 cos phi2, y2 + rho2 sin phi2)
+
+(gear 1 turns the other way, eq 2). Each gear contributes a coupled 3x3 mass block in
+(x, y, theta); it is solved in closed form (Schur complement on J), so no term of the
+coupled mass matrix is dropped. Mesh deflection along the line of action y (eq 3):
+
+    delta = y1 - y2 + rb1 theta1 - rb2 theta2 - rho1 sin phi1 - rho2 sin phi2 - e(t),
+
+F_m = k_m delta + c_m d(delta)/dt, and its generalised force is -F_m d(delta)/dq. Ball j of a
+bearing sits at phi_j = w_cage t + 2 pi (j-1)/Nb and pushes with kb max(delta_j, 0)^1.5,
+delta_j = xb cos phi_j + yb sin phi_j - gamma0 (eq 10-13), restoring.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+# --- coordinates (eq 14) ---------------------------------------------------------------
+COORDS = (
+    "theta_d", "x1", "y1", "theta1", "x2", "y2", "theta2",
+    "xb1", "yb1", "xb2", "yb2", "xb3", "yb3", "xb4", "yb4", "theta_l",
+)  # fmt: skip
+NDOF = 16
+NSTATE = 2 * NDOF
+I_THD, I_X1, I_Y1, I_TH1, I_X2, I_Y2, I_TH2 = 0, 1, 2, 3, 4, 5, 6
+I_XB1, I_YB1, I_XB2, I_YB2, I_XB3, I_YB3, I_XB4, I_YB4, I_THL = 7, 8, 9, 10, 11, 12, 13, 14, 15
+
+# --- packed parameters ------------------------------------------------------------------
+PARAM_NAMES = (
+    "Jd", "Jl",                                  # driver, load inertia (kg m^2)
+    "m1", "J1", "rho1", "m2", "J2", "rho2",      # gears (kg, kg m^2, m)
+    "rb1", "rb2",                                # base radii (m)
+    "w1", "w2",                                  # shaft speeds (rad/s)
+    "ks1", "cs1", "kt1", "ct1", "a1", "b1",      # shaft I: N/m, N s/m, N m/rad, N m s/rad, -, -
+    "ks2", "cs2", "kt2", "ct2", "a2", "b2",      # shaft II
+    "mb1", "cb1", "mb2", "cb2",                  # bearing masses (kg), damping (N s/m), set I, II
+    "kb1", "gam1", "nb1", "wc1", "cd1", "sd1",   # set I: Hertz, clearance, balls, cage speed,
+    "kb2", "gam2", "nb2", "wc2", "cd2", "sd2",   #   cos/sin of the ball pitch 2 pi/Nb; set II
+    "km", "cm", "em", "er", "we", "phie",        # mesh (N/m, N s/m, m, m, rad/s, rad)
+    "Td", "Tl", "g",                             # torques (N m), gravity (m/s^2)
+)  # fmt: skip
+NPARAM = len(PARAM_NAMES)
+(
+    P_JD, P_JL, P_M1, P_J1, P_RHO1, P_M2, P_J2, P_RHO2, P_RB1, P_RB2, P_W1, P_W2,
+    P_KS1, P_CS1, P_KT1, P_CT1, P_A1, P_B1, P_KS2, P_CS2, P_KT2, P_CT2, P_A2, P_B2,
+    P_MB1, P_CB1, P_MB2, P_CB2,
+    P_KB1, P_GAM1, P_NB1, P_WC1, P_CD1, P_SD1, P_KB2, P_GAM2, P_NB2, P_WC2, P_CD2, P_SD2,
+    P_KM, P_CM, P_EM, P_ER, P_WE, P_PHIE, P_TD, P_TL, P_G,
+) = range(NPARAM)  # fmt: skip
+
+#: auxiliary outputs of :func:`forces`: mesh force and the ball forces on each inner ring (N)
+FORCE_NAMES = ("Fm", "Fx1", "Fy1", "Fx2", "Fy2", "Fx3", "Fy3", "Fx4", "Fy4", "delta")
+NFORCE = len(FORCE_NAMES)
+
+
+@njit(cache=True, inline="always")
+def bearing_force(xb, yb, c0, s0, nb, cd, sd, kb, gamma0):  # type: ignore[no-untyped-def]
+    """Ball forces on the inner ring (N) at displacement (xb, yb) (m), eq 10-13.
+
+    ``c0, s0`` are cos/sin of the cage angle of ball 1, ``cd, sd`` of the pitch 2 pi/Nb;
+    ball angles advance by angle addition (no per-ball trigonometry). Returns (Fx, Fy).
+    """
+    fx = 0.0
+    fy = 0.0
+    c = c0
+    s = s0
+    for _ in range(nb):
+        d = xb * c + yb * s - gamma0
+        if d > 0.0:
+            f = kb * d * math.sqrt(d)
+            fx -= f * c
+            fy -= f * s
+        c, s = c * cd - s * sd, s * cd + c * sd
+    return fx, fy
+
+
+@njit(cache=True)
+def rhs(t, s, p, out):  # type: ignore[no-untyped-def]
+    """ds/dt of the 32-state system at time t (s); writes into ``out``."""
+    q = s[:NDOF]
+    v = s[NDOF:]
+    for i in range(NDOF):
+        out[i] = v[i]
+    acc = out[NDOF:]
+
+    w1 = p[P_W1]
+    w2 = p[P_W2]
+    # gear angles (eq 1) and eccentric offsets (eq 2)
+    phi1 = w1 * t + q[I_TH1]
+    phi2 = w2 * t + q[I_TH2]
+    c1 = math.cos(phi1)
+    s1 = math.sin(phi1)
+    c2 = math.cos(phi2)
+    s2 = math.sin(phi2)
+    om1 = w1 + v[I_TH1]
+    om2 = w2 + v[I_TH2]
+    rho1 = p[P_RHO1]
+    rho2 = p[P_RHO2]
+    m1 = p[P_M1]
+    m2 = p[P_M2]
+    g = p[P_G]
+
+    # mesh (eq 3-5): delta and d(delta)/dt along the line of action
+    phe = p[P_WE] * t + p[P_PHIE]
+    e = p[P_EM] + p[P_ER] * math.sin(phe)
+    de = p[P_ER] * p[P_WE] * math.cos(phe)
+    rb1 = p[P_RB1]
+    rb2 = p[P_RB2]
+    d_th1 = rb1 - rho1 * c1  # d(delta)/d(theta1)
+    d_th2 = -rb2 - rho2 * c2  # d(delta)/d(theta2)
+    delta = q[I_Y1] - q[I_Y2] + rb1 * q[I_TH1] - rb2 * q[I_TH2] - rho1 * s1 - rho2 * s2 - e
+    ddelta = v[I_Y1] - v[I_Y2] + d_th1 * v[I_TH1] + d_th2 * v[I_TH2]
+    ddelta += -rho1 * c1 * w1 - rho2 * c2 * w2 - de
+    fm = p[P_KM] * delta + p[P_CM] * ddelta
+
+    # shafts: bending relative to the bearing chord, torsion to driver / load
+    a1 = p[P_A1]
+    b1 = p[P_B1]
+    a2 = p[P_A2]
+    b2 = p[P_B2]
+    ex1 = q[I_X1] - a1 * q[I_XB1] - b1 * q[I_XB2]
+    ey1 = q[I_Y1] - a1 * q[I_YB1] - b1 * q[I_YB2]
+    ex2 = q[I_X2] - a2 * q[I_XB3] - b2 * q[I_XB4]
+    ey2 = q[I_Y2] - a2 * q[I_YB3] - b2 * q[I_YB4]
+    dex1 = v[I_X1] - a1 * v[I_XB1] - b1 * v[I_XB2]
+    dey1 = v[I_Y1] - a1 * v[I_YB1] - b1 * v[I_YB2]
+    dex2 = v[I_X2] - a2 * v[I_XB3] - b2 * v[I_XB4]
+    dey2 = v[I_Y2] - a2 * v[I_YB3] - b2 * v[I_YB4]
+    fsx1 = p[P_KS1] * ex1 + p[P_CS1] * dex1  # elastic force of shaft I on gear 1 is -fsx1
+    fsy1 = p[P_KS1] * ey1 + p[P_CS1] * dey1
+    fsx2 = p[P_KS2] * ex2 + p[P_CS2] * dex2
+    fsy2 = p[P_KS2] * ey2 + p[P_CS2] * dey2
+    tq1 = p[P_KT1] * (q[I_THD] - q[I_TH1]) + p[P_CT1] * (v[I_THD] - v[I_TH1])
+    tq2 = p[P_KT2] * (q[I_TH2] - q[I_THL]) + p[P_CT2] * (v[I_TH2] - v[I_THL])
+
+    # torsion of driver and load
+    acc[I_THD] = (p[P_TD] - tq1) / p[P_JD]
+    acc[I_THL] = (tq2 - p[P_TL]) / p[P_JL]
+
+    # gear 1: generalised forces, then the coupled 3x3 mass block solved in closed form.
+    # d(G1)/d(phi1) = (ga, gb) = (-rho1 sin, -rho1 cos); centripetal term m rho om^2 along the offset
+    ga = -rho1 * s1
+    gb = -rho1 * c1
+    fx = -fsx1 + m1 * rho1 * c1 * om1 * om1
+    fy = -fsy1 - fm - m1 * g - m1 * rho1 * s1 * om1 * om1
+    ft = tq1 - fm * d_th1 + m1 * g * rho1 * c1
+    tdd = (ft - ga * fx - gb * fy) / p[P_J1]
+    acc[I_TH1] = tdd
+    acc[I_X1] = fx / m1 - ga * tdd
+    acc[I_Y1] = fy / m1 - gb * tdd
+
+    # gear 2: d(G2)/d(phi2) = (-rho2 sin, rho2 cos)
+    ga = -rho2 * s2
+    gb = rho2 * c2
+    fx = -fsx2 + m2 * rho2 * c2 * om2 * om2
+    fy = -fsy2 + fm - m2 * g + m2 * rho2 * s2 * om2 * om2
+    ft = -tq2 - fm * d_th2 - m2 * g * rho2 * c2
+    tdd = (ft - ga * fx - gb * fy) / p[P_J2]
+    acc[I_TH2] = tdd
+    acc[I_X2] = fx / m2 - ga * tdd
+    acc[I_Y2] = fy / m2 - gb * tdd
+
+    # bearings: shaft reaction + ball forces + damping to the fixed outer ring + gravity
+    nb1 = int(p[P_NB1])
+    nb2 = int(p[P_NB2])
+    ph = p[P_WC1] * t
+    cc = math.cos(ph)
+    sc = math.sin(ph)
+    mb = p[P_MB1]
+    cb = p[P_CB1]
+    bx, by = bearing_force(q[I_XB1], q[I_YB1], cc, sc, nb1, p[P_CD1], p[P_SD1], p[P_KB1], p[P_GAM1])
+    acc[I_XB1] = (a1 * fsx1 + bx - cb * v[I_XB1]) / mb
+    acc[I_YB1] = (a1 * fsy1 + by - cb * v[I_YB1]) / mb - g
+    bx, by = bearing_force(q[I_XB2], q[I_YB2], cc, sc, nb1, p[P_CD1], p[P_SD1], p[P_KB1], p[P_GAM1])
+    acc[I_XB2] = (b1 * fsx1 + bx - cb * v[I_XB2]) / mb
+    acc[I_YB2] = (b1 * fsy1 + by - cb * v[I_YB2]) / mb - g
+    ph = p[P_WC2] * t
+    cc = math.cos(ph)
+    sc = math.sin(ph)
+    mb = p[P_MB2]
+    cb = p[P_CB2]
+    bx, by = bearing_force(q[I_XB3], q[I_YB3], cc, sc, nb2, p[P_CD2], p[P_SD2], p[P_KB2], p[P_GAM2])
+    acc[I_XB3] = (a2 * fsx2 + bx - cb * v[I_XB3]) / mb
+    acc[I_YB3] = (a2 * fsy2 + by - cb * v[I_YB3]) / mb - g
+    bx, by = bearing_force(q[I_XB4], q[I_YB4], cc, sc, nb2, p[P_CD2], p[P_SD2], p[P_KB2], p[P_GAM2])
+    acc[I_XB4] = (b2 * fsx2 + bx - cb * v[I_XB4]) / mb
+    acc[I_YB4] = (b2 * fsy2 + by - cb * v[I_YB4]) / mb - g
+
+
+@njit(cache=True)
+def rk4_steps(s, i0, n_steps, dt, p, limit, save_every, out):  # type: ignore[no-untyped-def]
+    """Advance ``s`` in place by ``n_steps`` classical RK4 steps from t = i0 dt.
+
+    Stores the state after every ``save_every``-th step in consecutive rows of ``out``
+    (pass ``save_every = 0`` to store nothing). Returns -1, or the index of the first step
+    whose result has a coordinate that is not finite or exceeds ``limit`` (m or rad).
+    """
+    k1 = np.empty(NSTATE)
+    k2 = np.empty(NSTATE)
+    k3 = np.empty(NSTATE)
+    k4 = np.empty(NSTATE)
+    tmp = np.empty(NSTATE)
+    h2 = 0.5 * dt
+    h6 = dt / 6.0
+    row = 0
+    for i in range(n_steps):
+        t = (i0 + i) * dt
+        rhs(t, s, p, k1)
+        for j in range(NSTATE):
+            tmp[j] = s[j] + h2 * k1[j]
+        rhs(t + h2, tmp, p, k2)
+        for j in range(NSTATE):
+            tmp[j] = s[j] + h2 * k2[j]
+        rhs(t + h2, tmp, p, k3)
+        for j in range(NSTATE):
+            tmp[j] = s[j] + dt * k3[j]
+        rhs(t + dt, tmp, p, k4)
+        bad = False
+        for j in range(NSTATE):
+            s[j] += h6 * (k1[j] + 2.0 * (k2[j] + k3[j]) + k4[j])
+        for j in range(NDOF):
+            if not abs(s[j]) <= limit:
+                bad = True
+        if bad:
+            return i0 + i + 1
+        if save_every > 0 and (i + 1) % save_every == 0:
+            for j in range(NSTATE):
+                out[row, j] = s[j]
+            row += 1
+    return -1
+
+
+@njit(cache=True)
+def forces(times, states, p):  # type: ignore[no-untyped-def]
+    """Mesh force F_m (N), ball forces on the four inner rings (N) and mesh deflection (m).
+
+    ``states`` has one row per time; returns an array (len(times), NFORCE) in the order of
+    ``FORCE_NAMES``.
+    """
+    n = times.shape[0]
+    res = np.empty((n, NFORCE))
+    for k in range(n):
+        t = times[k]
+        q = states[k, :NDOF]
+        v = states[k, NDOF:]
+        phi1 = p[P_W1] * t + q[I_TH1]
+        phi2 = p[P_W2] * t + q[I_TH2]
+        c1 = math.cos(phi1)
+        c2 = math.cos(phi2)
+        phe = p[P_WE] * t + p[P_PHIE]
+        e = p[P_EM] + p[P_ER] * math.sin(phe)
+        de = p[P_ER] * p[P_WE] * math.cos(phe)
+        delta = q[I_Y1] - q[I_Y2] + p[P_RB1] * q[I_TH1] - p[P_RB2] * q[I_TH2]
+        delta += -p[P_RHO1] * math.sin(phi1) - p[P_RHO2] * math.sin(phi2) - e
+        ddelta = v[I_Y1] - v[I_Y2] + (p[P_RB1] - p[P_RHO1] * c1) * v[I_TH1]
+        ddelta += (-p[P_RB2] - p[P_RHO2] * c2) * v[I_TH2]
+        ddelta += -p[P_RHO1] * c1 * p[P_W1] - p[P_RHO2] * c2 * p[P_W2] - de
+        res[k, 0] = p[P_KM] * delta + p[P_CM] * ddelta
+        res[k, 9] = delta
+        for ib in range(4):
+            if ib < 2:
+                ph = p[P_WC1] * t
+                nb = int(p[P_NB1])
+                cd, sd, kb, gam = p[P_CD1], p[P_SD1], p[P_KB1], p[P_GAM1]
+            else:
+                ph = p[P_WC2] * t
+                nb = int(p[P_NB2])
+                cd, sd, kb, gam = p[P_CD2], p[P_SD2], p[P_KB2], p[P_GAM2]
+            fx, fy = bearing_force(
+                q[I_XB1 + 2 * ib], q[I_YB1 + 2 * ib], math.cos(ph), math.sin(ph), nb, cd, sd, kb, gam
+            )
+            res[k, 1 + 2 * ib] = fx
+            res[k, 2 + 2 * ib] = fy
+    return res

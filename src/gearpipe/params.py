@@ -1,0 +1,200 @@
+"""Derived quantities and the packed parameter array of the kernel; input validation.
+
+Every quantity that follows from the configuration (base radii, speeds, damping
+coefficients, mesh and cage frequencies, the balancing load torque) is computed here and
+nowhere else (READING.md decisions 1-5).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+from typing import Any, Mapping
+
+import numpy as np
+
+from . import kernel as K
+
+
+class ConfigError(ValueError):
+    """A configuration value that cannot describe a physical system; names the parameter."""
+
+
+@dataclass(frozen=True)
+class Derived:
+    """Quantities derived from the model configuration (SI units; frequencies in Hz)."""
+
+    rb1: float  # base radius of gear 1, module z1 cos(alpha)/2 (m)
+    rb2: float  # base radius of gear 2 (m)
+    n2: float  # driven speed n1 z1/z2 (r/min)
+    w1: float  # shaft I angular speed (rad/s)
+    w2: float  # shaft II angular speed (rad/s)
+    we: float  # mesh (transmission-error) angular frequency 2 pi n1 z1/60 (rad/s)
+    wc1: float  # cage angular speed of bearing set I, w1 r/(R + r) (rad/s)
+    wc2: float  # cage angular speed of bearing set II (rad/s)
+    f1: float  # rotational frequency of gear 1, n1/60 (Hz)
+    f2: float  # rotational frequency of gear 2, n2/60 (Hz)
+    f3: float  # variable-compliance frequency of set I, Nb1 wc1/(2 pi) (Hz)
+    f4: float  # variable-compliance frequency of set II (Hz)
+    fm: float  # mesh frequency (Hz)
+    me: float  # equivalent mesh mass J1 J2/(J1 rb2^2 + J2 rb1^2) (kg)
+    cm: float  # mesh damping 2 xi_m sqrt(km me) (N s/m)
+    cs1: float  # shaft I bending damping 2 xi_s sqrt(ks1 m1) (N s/m)
+    cs2: float  # shaft II bending damping (N s/m)
+    ct1: float  # shaft I torsional damping 2 xi_t sqrt(kt1 Jd J1/(Jd + J1)) (N m s/rad)
+    ct2: float  # shaft II torsional damping 2 xi_t sqrt(kt2 J2 Jl/(J2 + Jl)) (N m s/rad)
+    cb1: float  # bearing damping, set I, 2 xi_b sqrt(kbx m_b) (N s/m)
+    cb2: float  # bearing damping, set II (N s/m)
+    Tl: float  # load torque (N m)
+
+    def as_dict(self) -> dict[str, float]:
+        return asdict(self)
+
+
+def _get(m: Mapping[str, Any], path: str) -> Any:
+    node: Any = m
+    for part in path.split("."):
+        node = node[part]
+    return node
+
+
+# (path under model, rule) for the checks of validate_model
+_POSITIVE = [
+    "gear1.m", "gear1.J", "gear2.m", "gear2.J", "Jd", "Jl",
+    "shaft1.ks", "shaft1.kt", "shaft2.ks", "shaft2.kt",
+    "bearing1.kb", "bearing1.mb", "bearing1.kbx", "bearing1.R", "bearing1.r",
+    "bearing2.kb", "bearing2.mb", "bearing2.kbx", "bearing2.R", "bearing2.r",
+    "mesh.km", "module",
+]  # fmt: skip
+_NONNEGATIVE = [
+    "gear1.rho", "gear2.rho", "bearing1.gamma0", "bearing2.gamma0", "n1", "g", "mesh.e_r",
+]  # fmt: skip
+_RATIOS = ["damping.xi_m", "damping.xi_s", "damping.xi_t", "damping.xi_b"]
+_COUNTS = ["gear1.z", "gear2.z", "bearing1.Nb", "bearing2.Nb"]
+
+
+def validate_model(model: Mapping[str, Any]) -> None:
+    """Raise :class:`ConfigError` naming the first parameter that is not physical."""
+
+    def bad(path: str, why: str) -> ConfigError:
+        return ConfigError(f"model.{path}={_get(model, path)!r}: {why}")
+
+    for path in _POSITIVE + _NONNEGATIVE + _RATIOS + ["Td"]:
+        value = _get(model, path)
+        if not math.isfinite(float(value)):
+            raise bad(path, "must be a finite number")
+    for path in _POSITIVE:
+        if _get(model, path) <= 0:
+            raise bad(path, "must be positive")
+    for path in _NONNEGATIVE:
+        if _get(model, path) < 0:
+            raise bad(path, "must not be negative")
+    for path in _RATIOS:
+        if not 0 <= _get(model, path) < 1:
+            raise bad(path, "a damping ratio must lie in [0, 1)")
+    for path in _COUNTS:
+        if _get(model, path) < 1:
+            raise bad(path, "must be at least 1")
+    if not 0 < model["pressure_angle_deg"] < 90:
+        raise bad("pressure_angle_deg", "must lie in (0, 90) degrees")
+    for shaft in ("shaft1", "shaft2"):
+        for key in ("xi_first", "xi_second"):
+            if not 0 <= _get(model, f"{shaft}.{key}") <= 1:
+                raise bad(f"{shaft}.{key}", "a position weight must lie in [0, 1]")
+
+
+def derive(model: Mapping[str, Any], check: bool = True) -> Derived:
+    """Derived quantities of a model configuration (see :class:`Derived`)."""
+    if check:
+        validate_model(model)
+    g1, g2 = model["gear1"], model["gear2"]
+    s1, s2 = model["shaft1"], model["shaft2"]
+    b1, b2 = model["bearing1"], model["bearing2"]
+    dmp = model["damping"]
+    alpha = math.radians(model["pressure_angle_deg"])
+    rb1 = model["module"] * g1["z"] * math.cos(alpha) / 2
+    rb2 = model["module"] * g2["z"] * math.cos(alpha) / 2
+    n1 = float(model["n1"])
+    n2 = n1 * g1["z"] / g2["z"]
+    w1 = 2 * math.pi * n1 / 60
+    w2 = 2 * math.pi * n2 / 60
+    we = 2 * math.pi * n1 * g1["z"] / 60
+    wc1 = w1 * b1["r"] / (b1["R"] + b1["r"])
+    wc2 = w2 * b2["r"] / (b2["R"] + b2["r"])
+    me = g1["J"] * g2["J"] / (g1["J"] * rb2**2 + g2["J"] * rb1**2)
+    jd, jl = model["Jd"], model["Jl"]
+    tl = model.get("Tl")
+    return Derived(
+        rb1=rb1,
+        rb2=rb2,
+        n2=n2,
+        w1=w1,
+        w2=w2,
+        we=we,
+        wc1=wc1,
+        wc2=wc2,
+        f1=n1 / 60,
+        f2=n2 / 60,
+        f3=b1["Nb"] * wc1 / (2 * math.pi),
+        f4=b2["Nb"] * wc2 / (2 * math.pi),
+        fm=we / (2 * math.pi),
+        me=me,
+        cm=2 * dmp["xi_m"] * math.sqrt(model["mesh"]["km"] * me),
+        cs1=2 * dmp["xi_s"] * math.sqrt(s1["ks"] * g1["m"]),
+        cs2=2 * dmp["xi_s"] * math.sqrt(s2["ks"] * g2["m"]),
+        ct1=2 * dmp["xi_t"] * math.sqrt(s1["kt"] * jd * g1["J"] / (jd + g1["J"])),
+        ct2=2 * dmp["xi_t"] * math.sqrt(s2["kt"] * g2["J"] * jl / (g2["J"] + jl)),
+        cb1=2 * dmp["xi_b"] * math.sqrt(b1["kbx"] * b1["mb"]),
+        cb2=2 * dmp["xi_b"] * math.sqrt(b2["kbx"] * b2["mb"]),
+        Tl=float(model["Td"] * rb2 / rb1 if tl is None else tl),
+    )
+
+
+def pack(model: Mapping[str, Any]) -> np.ndarray:
+    """The kernel's packed parameter array (layout ``kernel.PARAM_NAMES``) of a model."""
+    d = derive(model)
+    g1, g2 = model["gear1"], model["gear2"]
+    s1, s2 = model["shaft1"], model["shaft2"]
+    b1, b2 = model["bearing1"], model["bearing2"]
+    mesh = model["mesh"]
+    values = {
+        "Jd": model["Jd"], "Jl": model["Jl"],
+        "m1": g1["m"], "J1": g1["J"], "rho1": g1["rho"],
+        "m2": g2["m"], "J2": g2["J"], "rho2": g2["rho"],
+        "rb1": d.rb1, "rb2": d.rb2, "w1": d.w1, "w2": d.w2,
+        "ks1": s1["ks"], "cs1": d.cs1, "kt1": s1["kt"], "ct1": d.ct1,
+        "a1": s1["xi_first"], "b1": s1["xi_second"],
+        "ks2": s2["ks"], "cs2": d.cs2, "kt2": s2["kt"], "ct2": d.ct2,
+        "a2": s2["xi_first"], "b2": s2["xi_second"],
+        "mb1": b1["mb"], "cb1": d.cb1, "mb2": b2["mb"], "cb2": d.cb2,
+        "kb1": b1["kb"], "gam1": b1["gamma0"], "nb1": b1["Nb"], "wc1": d.wc1,
+        "cd1": math.cos(2 * math.pi / b1["Nb"]), "sd1": math.sin(2 * math.pi / b1["Nb"]),
+        "kb2": b2["kb"], "gam2": b2["gamma0"], "nb2": b2["Nb"], "wc2": d.wc2,
+        "cd2": math.cos(2 * math.pi / b2["Nb"]), "sd2": math.sin(2 * math.pi / b2["Nb"]),
+        "km": mesh["km"], "cm": d.cm, "em": mesh["e_m"], "er": mesh["e_r"],
+        "we": d.we, "phie": mesh["phi_e"],
+        "Td": model["Td"], "Tl": d.Tl, "g": model["g"],
+    }  # fmt: skip
+    missing = set(K.PARAM_NAMES) ^ set(values)
+    assert not missing, f"packed layout and values disagree on {sorted(missing)}"
+    return np.array([float(values[name]) for name in K.PARAM_NAMES])
+
+
+def with_values(p: np.ndarray, **changes: float) -> np.ndarray:
+    """A copy of a packed array with some entries replaced by name (``with_values(p, g=0)``)."""
+    out = p.copy()
+    for name, value in changes.items():
+        out[K.PARAM_NAMES.index(name)] = value
+    return out
+
+
+def rigid_body_mode(p: np.ndarray) -> np.ndarray:
+    """Torsional rigid-body mode u (16,): theta_d = theta1 = rb2, theta2 = theta_l = rb1.
+
+    It leaves every deflection unchanged (delta, shaft twists), so K u = 0.
+    """
+    u = np.zeros(K.NDOF)
+    rb1, rb2 = p[K.P_RB1], p[K.P_RB2]
+    u[[K.I_THD, K.I_TH1]] = rb2
+    u[[K.I_TH2, K.I_THL]] = rb1
+    return u

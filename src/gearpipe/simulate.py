@@ -1,0 +1,199 @@
+"""One simulation run (config -> equilibrium -> integration -> Dataset), and its command.
+
+    python -m gearpipe.simulate [overrides] output=run.nc
+    python -m gearpipe.simulate -m model.n1=300,500,700      # one file per run
+
+Bad input (an unknown key, a value of the wrong type, a non-physical parameter, a step
+above the RK4 stability limit) and a diverging run end with exit status 2, one line on
+stderr naming the parameter or the time of blow-up, and no output file.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import sys
+import time
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+import xarray as xr
+from omegaconf import DictConfig
+
+from . import dataset
+from . import kernel as K
+from .config import CONF_DIR, job_config, load, to_yaml
+from .equilibrium import EquilibriumError, static_equilibrium
+from .integrate import DivergenceError, Grid, dop853, rk4
+from .linear import modes, rk4_stability_limit
+from .params import ConfigError, derive, pack
+
+log = logging.getLogger("gearpipe.simulate")
+
+#: errors that are the user's input or the physics, reported in one line
+USER_ERRORS = (ConfigError, DivergenceError, EquilibriumError)
+
+
+def validate_solver(solver: Mapping[str, Any]) -> None:
+    """Raise :class:`ConfigError` naming the first solver value that cannot work."""
+
+    def bad(key: str, why: str) -> ConfigError:
+        return ConfigError(f"solver.{key}={solver[key]!r}: {why}")
+
+    for key in ("dt", "t_end", "rtol", "atol", "divergence_limit"):
+        if not (math.isfinite(solver[key]) and solver[key] > 0):
+            raise bad(key, "must be a positive finite number")
+    if not (math.isfinite(solver["t_keep"]) and 0 <= solver["t_keep"] < solver["t_end"]):
+        raise bad("t_keep", f"must lie in [0, solver.t_end = {solver['t_end']!r})")
+    if solver["save_every"] < 1:
+        raise bad("save_every", "must be at least 1")
+    try:
+        Grid.from_solver(solver["dt"], solver["t_end"], solver["t_keep"], solver["save_every"])
+    except ValueError as e:
+        raise ConfigError(str(e)) from None
+
+
+def validate(config: Mapping[str, Any]) -> None:
+    """All checks that need no integration (model and solver values)."""
+    derive(config["model"])
+    validate_solver(config["solver"])
+
+
+def run(cfg: DictConfig | Mapping[str, Any]) -> xr.Dataset:
+    """Simulate one configuration and return its Dataset (nothing is written)."""
+    config = job_config(cfg) if isinstance(cfg, DictConfig) else dict(cfg)
+    validate(config)
+    model, solver = config["model"], config["solver"]
+    d = derive(model)
+    p = pack(model)
+    q0 = static_equilibrium(p)
+    dt_max = rk4_stability_limit(q0, p)
+    method = str(solver["method"])
+    if method == "rk4" and solver["dt"] > dt_max:
+        raise ConfigError(
+            f"solver.dt={solver['dt']!r}: above the RK4 stability limit {dt_max:.4g} s of "
+            "the system linearised at equilibrium"
+        )
+    grid = Grid.from_solver(solver["dt"], solver["t_end"], solver["t_keep"], solver["save_every"])
+    s0 = np.concatenate([q0, np.zeros(K.NDOF)])
+    limit = solver["divergence_limit"]
+    t0 = time.perf_counter()
+    if method == "rk4":
+        times, states = rk4(s0, p, grid, limit, progress=solver.get("progress"))
+    elif method == "dop853":
+        times, states = dop853(s0, p, grid, limit, solver["rtol"], solver["atol"])
+    else:  # pragma: no cover - the schema's Enum rejects it first
+        raise ConfigError(f"solver.method={method!r}: unknown")
+    elapsed = time.perf_counter() - t0
+    forces = K.forces(times, states, p)
+    freqs = modes(q0, p).frequencies
+    extra = {
+        "integrator": method,
+        "natural_frequencies_Hz": freqs,
+        "natural_frequencies_note": "undamped, linearised at the static equilibrium at t = 0 "
+        "(first: torsional rigid-body mode)",
+        "rk4_stability_limit_s": dt_max,
+        "initial_state": "static equilibrium (gravity, torques, mean transmission error, "
+        "clearance; balls at t = 0); torsional rigid-body mode pinned by u^T M q = 0",
+    }
+    ds = dataset.build(times, states, forces, config, to_yaml(config), d, extra)
+    log.debug("integrated %d steps in %.3f s", grid.n_steps, elapsed)
+    return ds
+
+
+def simulate_to_file(cfg: DictConfig | Mapping[str, Any], output: str | Path) -> Path:
+    """Simulate and write the NetCDF file atomically; returns the path."""
+    return dataset.write(run(cfg), output)
+
+
+def _output_path(cfg: DictConfig) -> Path:
+    """The file to write: ``output`` as given for a single run; in a multirun a relative
+    (or missing) ``output`` is taken inside each job's directory, so runs never collide."""
+    from hydra.core.hydra_config import HydraConfig
+    from hydra.types import RunMode
+
+    hc = HydraConfig.get()
+    job_dir = Path(hc.runtime.output_dir)
+    out = cfg.get("output")
+    if out is None:
+        return job_dir / "run.nc"
+    path = Path(out)
+    if hc.mode == RunMode.MULTIRUN and not path.is_absolute():
+        return job_dir / path
+    return path
+
+
+def _fail(message: str) -> None:
+    print(f"gearpipe.simulate: error: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
+def _app(cfg: DictConfig) -> None:
+    out = _output_path(cfg)
+    t0 = time.perf_counter()
+    try:
+        simulate_to_file(cfg, out)
+    except USER_ERRORS as e:
+        _fail(str(e))
+    log.info("wrote %s in %.2f s", out, time.perf_counter() - t0)
+
+
+def _composition_message(e: BaseException) -> str:
+    """One line from a Hydra/OmegaConf composition error."""
+    lines = [str(e).strip().splitlines()[0]] if str(e).strip() else []
+    cause = e.__cause__ or e.__context__
+    if cause is not None and str(cause).strip():
+        lines.append(str(cause).strip().splitlines()[0])
+    return " ".join(lines) or type(e).__name__
+
+
+def prevalidate(argv: Sequence[str]) -> None:
+    """Compose and check the job configuration(s) of a command line before Hydra runs it.
+
+    Each sweep value is substituted in turn, so an unknown key, a mistyped value or a
+    non-physical parameter ends the command with one line before any job starts.
+    """
+    from hydra.core.override_parser.overrides_parser import OverridesParser
+
+    if any(a in ("-h", "--help", "--hydra-help", "--info", "-i") for a in argv):
+        return
+    candidates = [a for a in argv if not a.startswith("-") and "=" in a]
+    parsed = OverridesParser.create().parse_overrides(candidates)
+    fixed: list[str] = []
+    sweeps: list[tuple[str, list[str]]] = []
+    for o in parsed:
+        if o.key_or_group.split(".")[0].split("/")[0] == "hydra":
+            continue
+        if o.is_sweep_override():
+            sweeps.append((o.get_key_element(), list(o.sweep_string_iterator())))
+        else:
+            fixed.append(o.input_line)
+    variants = [fixed + [f"{k}={vals[0]}" for k, vals in sweeps]]
+    for i, (_, vals) in enumerate(sweeps):
+        for v in vals[1:]:
+            combo = [f"{k}={vs[0]}" for k, vs in sweeps]
+            combo[i] = f"{sweeps[i][0]}={v}"
+            variants.append(fixed + combo)
+    for overrides in variants:
+        try:
+            cfg = load(overrides)
+        except Exception as e:  # Hydra and OmegaConf raise several types
+            _fail(_composition_message(e))
+        try:
+            validate(job_config(cfg))
+        except ConfigError as e:
+            _fail(str(e))
+
+
+def main() -> None:
+    """Entry point of ``python -m gearpipe.simulate``."""
+    import hydra
+
+    prevalidate(sys.argv[1:])
+    app = hydra.main(config_path=str(CONF_DIR), config_name="config", version_base="1.3")(_app)
+    app()
+
+
+if __name__ == "__main__":
+    main()

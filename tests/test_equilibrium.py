@@ -1,0 +1,69 @@
+"""Static equilibrium: residual ~ 0, support reaction = weight, pinned rigid-body mode,
+and the closed-form static deflections of the shafts and mesh."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from gearpipe import kernel as K
+from gearpipe import params
+from gearpipe.equilibrium import (
+    static_equilibrium,
+    static_parameters,
+    static_residual,
+    support_reaction,
+)
+from gearpipe.reference import mass_matrix
+
+from gearpipe.config import load_model
+
+
+def test_residual_vanishes(base_p: np.ndarray, q_eq: np.ndarray) -> None:
+    res = static_residual(q_eq, base_p)
+    weight = (base_p[K.P_M1] + base_p[K.P_M2]) * base_p[K.P_G]
+    assert np.abs(res).max() < 1e-8 * weight
+
+
+def test_support_reaction_equals_weight(base_model: dict, base_p: np.ndarray, q_eq: np.ndarray) -> None:
+    m = base_model
+    weight = m["g"] * (m["gear1"]["m"] + m["gear2"]["m"] + 2 * m["bearing1"]["mb"] + 2 * m["bearing2"]["mb"])
+    assert support_reaction(q_eq, base_p) == pytest.approx(weight, rel=1e-10)
+
+
+def test_closed_form_static_deflections(base_model: dict, base_p: np.ndarray, q_eq: np.ndarray) -> None:
+    """Shaft bending carries gear weight and mesh force; torsion carries Td; the mesh
+    deflection is Td/(rb1 km) (static sag and twist in closed form)."""
+    m, d = base_model, params.derive(base_model)
+    fm = m["Td"] / d.rb1
+    q = dict(zip(K.COORDS, q_eq))
+    chord1 = 0.5 * (q["yb1"] + q["yb2"])
+    chord2 = 0.5 * (q["yb3"] + q["yb4"])
+    ks1, ks2 = m["shaft1"]["ks"], m["shaft2"]["ks"]
+    assert q["y1"] - chord1 == pytest.approx(-(m["gear1"]["m"] * m["g"] + fm) / ks1, rel=1e-9)
+    assert q["y2"] - chord2 == pytest.approx(-(m["gear2"]["m"] * m["g"] - fm) / ks2, rel=1e-9)
+    assert q["theta_d"] - q["theta1"] == pytest.approx(m["Td"] / m["shaft1"]["kt"], rel=1e-9)
+    assert q["theta2"] - q["theta_l"] == pytest.approx(d.Tl / m["shaft2"]["kt"], rel=1e-9)
+    delta = q["y1"] - q["y2"] + d.rb1 * q["theta1"] - d.rb2 * q["theta2"] - m["mesh"]["e_m"]
+    assert delta == pytest.approx(fm / m["mesh"]["km"], rel=1e-9)
+    assert abs(q["x1"]) < 1e-15 and abs(q["x2"]) < 1e-15  # symmetric ball sets at t = 0
+
+
+def test_rigid_body_mode_is_pinned(base_p: np.ndarray, q_eq: np.ndarray) -> None:
+    u = params.rigid_body_mode(base_p)
+    M = mass_matrix(0.0, q_eq, static_parameters(base_p))
+    assert abs(u @ M @ q_eq) < 1e-12 * np.abs(M @ q_eq).sum() * np.abs(u).max()
+
+
+def test_clearance_and_zero_clearance() -> None:
+    """A clearance of 5 um sags the bearings by at least 5 um more (every ball must close
+    its gap) and by less than 1.3 times that (the loaded zone narrows a little)."""
+    q0 = None
+    for gamma in (0.0, 5e-6):
+        p = params.pack(load_model([f"model.bearing1.gamma0={gamma}"]))
+        q = static_equilibrium(p)
+        if q0 is None:
+            q0 = q
+        else:
+            dy = q[K.I_YB1] - q0[K.I_YB1]
+            assert -1.3 * 5e-6 < dy < -5e-6
