@@ -22,6 +22,7 @@ figures: $(STAMP)
 
 test: $(STAMP)
 	$(PY) -m pip check
+	$(VENV)/bin/ruff check src tests benchmarks
 	$(PY) -m pytest
 
 bench: $(STAMP)

@@ -24,7 +24,7 @@ are printed next to the numbers with PASS/FAIL; the exit status is 1 if one fail
 
 Run from the repository root (about 2 minutes; ``--quick`` skips the scipy route)::
 
-    /tmp/venv0/bin/python benchmarks/bench_simulate.py [--quick]
+    .venv/bin/python benchmarks/bench_simulate.py [--quick]
 """
 
 from __future__ import annotations
@@ -121,6 +121,19 @@ class ScipyResult:
         return self.seconds * self.t_end / self.span
 
 
+@dataclass(frozen=True)
+class FirstCalls:
+    """First call of each kernel in a fresh interpreter: seconds, and numba's cache counts."""
+
+    seconds: dict[str, float]
+    cache_hits: int
+    cache_misses: int
+
+    @property
+    def total(self) -> float:
+        return sum(self.seconds.values())
+
+
 def base_case() -> Case:
     config = job_config(load([]))
     solver = config["solver"]
@@ -151,13 +164,16 @@ def _rhs_loop(n: int, dt: float, s: np.ndarray, p: np.ndarray, out: np.ndarray) 
     return total
 
 
-def kernel_ns_per_eval(case: Case, n: int = 1_000_000) -> float:
-    """ns per ``kernel.rhs`` call in a compiled loop, at the equilibrium state."""
+def kernel_ns_per_eval(case: Case, n: int = 200_000, repeats: int = 5) -> float:
+    """ns per ``kernel.rhs`` call in a compiled loop at the equilibrium state (median)."""
     out = np.empty(K.NSTATE)
     _rhs_loop(10, case.grid.dt, case.s0, case.p, out)
-    t0 = time.perf_counter()
-    _rhs_loop(n, case.grid.dt, case.s0, case.p, out)
-    return (time.perf_counter() - t0) / n * 1e9
+    seconds = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        _rhs_loop(n, case.grid.dt, case.s0, case.p, out)
+        seconds.append(time.perf_counter() - t0)
+    return statistics.median(seconds) / n * 1e9
 
 
 def numpy_us_per_eval(case: Case, n: int = 2000) -> float:
@@ -196,13 +212,22 @@ def scipy_route(case: Case, budget: float) -> tuple[ScipyResult, ScipyResult]:
     return probe, time_scipy(case, case.t_end)
 
 
-def first_calls(cache_dir: Path) -> dict[str, object]:
-    """First-call times of the kernels in a fresh interpreter using ``cache_dir``."""
+def run_python(args: list[str], cache_dir: Path, cwd: Path | None = None) -> str:
+    """Run this interpreter with ``args`` and ``NUMBA_CACHE_DIR=cache_dir``; its stdout.
+
+    Raises RuntimeError with the end of its stderr if it fails.
+    """
     env = {**os.environ, "NUMBA_CACHE_DIR": str(cache_dir)}
-    proc = subprocess.run([sys.executable, "-c", _FIRST_CALLS], env=env, check=True,
-                          capture_output=True, text=True)  # fmt: skip
-    result: dict[str, object] = json.loads(proc.stdout)
-    return result
+    proc = subprocess.run([sys.executable, *args], env=env, cwd=cwd, capture_output=True,
+                          text=True)  # fmt: skip
+    if proc.returncode != 0:
+        raise RuntimeError(f"python {' '.join(args)[:60]} failed:\n{proc.stderr[-2000:]}")
+    return proc.stdout
+
+
+def first_calls(cache_dir: Path) -> FirstCalls:
+    """First-call times of the kernels in a fresh interpreter using ``cache_dir``."""
+    return FirstCalls(**json.loads(run_python(["-c", _FIRST_CALLS], cache_dir)))
 
 
 def command_seconds(cache_dir: Path, work_dir: Path, repeats: int = 3) -> list[float]:
@@ -210,12 +235,11 @@ def command_seconds(cache_dir: Path, work_dir: Path, repeats: int = 3) -> list[f
 
     Runs in ``work_dir`` so that Hydra's job directory (results/hydra/...) lands there.
     """
-    env = {**os.environ, "NUMBA_CACHE_DIR": str(cache_dir)}
-    argv = [sys.executable, "-m", "gearpipe.simulate", f"output={work_dir / 'run.nc'}"]
+    args = ["-m", "gearpipe.simulate", f"output={work_dir / 'run.nc'}"]
 
     def once() -> float:
         t0 = time.perf_counter()
-        subprocess.run(argv, env=env, cwd=work_dir, check=True, capture_output=True)
+        run_python(args, cache_dir, cwd=work_dir)
         return time.perf_counter() - t0
 
     once()
@@ -263,42 +287,63 @@ def main(argv: list[str] | None = None) -> int:
     g = case.grid
     print("gearpipe benchmark: base case (conf/ defaults)")
     print(f"  RK4 dt = {g.dt:g} s, 0-{case.t_end:g} s = {g.n_steps} steps; kept "
-        f"{case.t_keep:g}-{case.t_end:g} s every {case.sample_interval:g} s "
-        f"({g.times.size} samples)")  # fmt: skip
-    print(f"  {cpu_name()}, {os.cpu_count()} logical CPUs; Python {platform.python_version()}, "
-        f"numpy {np.__version__}, scipy {scipy.__version__}, numba {numba.__version__}")
+          f"{case.t_keep:g}-{case.t_end:g} s every {case.sample_interval:g} s "
+          f"({g.times.size} samples)")  # fmt: skip
+    print(
+        f"  {cpu_name()}, {os.cpu_count()} logical CPUs; Python {platform.python_version()}, "
+        f"numpy {np.__version__}, scipy {scipy.__version__}, numba {numba.__version__}"
+    )
     print()
 
     rk4_runs = time_rk4(case, args.repeats)
     t_rk4 = statistics.median(rk4_runs)
     n_evals = 4 * g.n_steps
     print("RK4, numba kernel (after compilation, single thread)")
-    print(f"  integration 0-{case.t_end:g} s      {fmt_s(t_rk4):>10}   ({spread(rk4_runs)})")
-    print(f"  per rhs evaluation         {t_rk4 / n_evals * 1e9:>7.0f} ns   "
-        f"(integration / (4 x {g.n_steps} steps), RK4 bookkeeping included)")
-    print(f"  per rhs evaluation         {kernel_ns_per_eval(case):>7.0f} ns   "
-        "(compiled loop of 10^6 kernel.rhs calls)")
+    print(
+        f"  integration 0-{case.t_end:g} s      {fmt_s(t_rk4):>10}   ({spread(rk4_runs)}; "
+        "integrate.rk4 as the command calls it)"
+    )
+    print(
+        f"  per rhs evaluation         {t_rk4 / n_evals * 1e9:>7.0f} ns   "
+        f"(integration / (4 x {g.n_steps} steps), RK4 bookkeeping included)"
+    )
+    print(
+        f"  per rhs evaluation         {kernel_ns_per_eval(case):>7.0f} ns   "
+        "(compiled loop of 2x10^5 kernel.rhs calls, median of 5)"
+    )
     print()
 
     speedup: float | None = None
     if not args.quick:
         probe, used = scipy_route(case, args.scipy_budget)
         speedup = used.seconds_full / t_rk4
-        print(f"scipy solve_ivp DOP853, numpy rhs (gearpipe.reference.rhs), rtol {SCIPY_RTOL:g}, "
-            f"atol {SCIPY_ATOL:g}")
-        print(f"  probe 0-{probe.span:g} s            {fmt_s(probe.seconds):>10}   "
-            f"({probe.nfev} rhs evaluations)")
+        print(
+            f"scipy solve_ivp DOP853, numpy rhs (gearpipe.reference.rhs), rtol {SCIPY_RTOL:g}, "
+            f"atol {SCIPY_ATOL:g}"
+        )
+        print(
+            f"  probe 0-{probe.span:g} s            {fmt_s(probe.seconds):>10}   "
+            f"({probe.nfev} rhs evaluations)"
+        )
         if used.scaled:
-            print(f"  integration 0-{case.t_end:g} s      {fmt_s(used.seconds_full):>10}   "
+            print(
+                f"  integration 0-{case.t_end:g} s      {fmt_s(used.seconds_full):>10}   "
                 f"ESTIMATE: the probe scaled linearly x{case.t_end / used.span:g} (full run "
-                f"would exceed the {args.scipy_budget:g} s budget)")
+                f"would exceed the {args.scipy_budget:g} s budget)"
+            )
         else:
-            print(f"  integration 0-{case.t_end:g} s      {fmt_s(used.seconds):>10}   "
-                f"(measured, one run; {used.nfev} rhs evaluations)")
-        print(f"  per rhs evaluation         {used.seconds / used.nfev * 1e6:>7.1f} us   "
-            "(integration / evaluations, solver overhead included)")
-        print(f"  per rhs evaluation         {numpy_us_per_eval(case):>7.1f} us   "
-            "(Python loop of 2000 reference.rhs calls)")
+            print(
+                f"  integration 0-{case.t_end:g} s      {fmt_s(used.seconds):>10}   "
+                f"(measured, one run; {used.nfev} rhs evaluations)"
+            )
+        print(
+            f"  per rhs evaluation         {used.seconds / used.nfev * 1e6:>7.1f} us   "
+            "(integration / evaluations, solver overhead included)"
+        )
+        print(
+            f"  per rhs evaluation         {numpy_us_per_eval(case):>7.1f} us   "
+            "(Python loop of 2000 reference.rhs calls)"
+        )
         print(f"  ratio scipy / RK4          {speedup:>7.0f} x")
         print()
 
@@ -307,27 +352,32 @@ def main(argv: list[str] | None = None) -> int:
         cache_dir.mkdir()
         cold = first_calls(cache_dir)
         warm = first_calls(cache_dir)
-        print("kernel compilation: first calls in a fresh interpreter (imports excluded), "
-            "NUMBA_CACHE_DIR = new empty dir")
+        print(
+            "kernel compilation: first calls in a fresh interpreter, NUMBA_CACHE_DIR = a new "
+            "empty dir (imports excluded; numba's one-off set-up falls in the first call, rhs)"
+        )
         for label, res in (("cold (compile + write)", cold), ("warm (load cache)", warm)):
-            secs: dict[str, float] = res["seconds"]  # type: ignore[assignment]
-            parts = ", ".join(f"{name} {fmt_s(v)}" for name, v in secs.items())
-            print(f"  {label:<24} {fmt_s(sum(secs.values())):>10}   ({parts}; cache hits "
-                f"{res['cache_hits']}, misses {res['cache_misses']})")
+            parts = ", ".join(f"{name} {fmt_s(v)}" for name, v in res.seconds.items())
+            print(
+                f"  {label:<24} {fmt_s(res.total):>10}   ({parts}; cache hits "
+                f"{res.cache_hits}, misses {res.cache_misses})"
+            )
         print()
 
         cmd_runs = command_seconds(cache_dir, Path(tmp))
         t_cmd = statistics.median(cmd_runs)
         print("whole command: python -m gearpipe.simulate output=<tmp>/run.nc (warm cache)")
-        print(f"  wall time                  {fmt_s(t_cmd):>10}   ({spread(cmd_runs)}; "
-            "start-up, imports, equilibrium, modes, integration, NetCDF write)")
+        print(
+            f"  wall time                  {fmt_s(t_cmd):>10}   ({spread(cmd_runs)}; "
+            "start-up, imports, equilibrium, modes, integration, NetCDF write)"
+        )
         print()
 
     checks: list[tuple[str, str, bool | None]] = [
         (f"RK4 integration < {TARGET_INTEGRATION_S:g} s", fmt_s(t_rk4),
          t_rk4 < TARGET_INTEGRATION_S),
         (f"speed-up over scipy route >= {TARGET_SPEEDUP:g}x",
-         "not measured (--quick)" if speedup is None else f"{speedup:.0f}x",
+         "skipped" if speedup is None else f"{speedup:.0f}x",
          None if speedup is None else speedup >= TARGET_SPEEDUP),
         (f"whole command < {TARGET_COMMAND_S:g} s", fmt_s(t_cmd), t_cmd < TARGET_COMMAND_S),
     ]  # fmt: skip

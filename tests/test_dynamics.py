@@ -11,7 +11,7 @@ from gearpipe import params
 from gearpipe import reference as R
 from gearpipe.config import load
 from gearpipe.equilibrium import static_equilibrium, static_parameters
-from gearpipe.integrate import DivergenceError, Grid, dop853, rk4
+from gearpipe.integrate import DivergenceError, Grid, rk4
 from gearpipe.linear import modes, rk4_stability_limit, undamped
 from gearpipe.simulate import run
 
@@ -90,11 +90,15 @@ def test_energy_conserved_to_fourth_order(base_p: np.ndarray) -> None:
 def test_rk4_is_fourth_order_on_the_base_case(base_p: np.ndarray, q_eq: np.ndarray) -> None:
     s0 = np.concatenate([q_eq, np.zeros(K.NDOF)])
     t_end = 0.05
-    sol = {dt: integrate_fixed(s0, base_p, dt, t_end, every=int(round(4e-4 / dt)))[1]
+    sol = {dt: integrate_fixed(s0, base_p, dt, t_end, every=round(4e-4 / dt))[1]
            for dt in (8e-5, 4e-5, 2e-5, 2.5e-6)}  # fmt: skip
     ref = sol[2.5e-6]
     scale = np.ptp(ref[:, : K.NDOF], axis=0) + 1e-30
-    err = {dt: (np.abs(s[:, : K.NDOF] - ref[:, : K.NDOF]) / scale).max() for dt, s in sol.items() if dt != 2.5e-6}
+    err = {
+        dt: (np.abs(s[:, : K.NDOF] - ref[:, : K.NDOF]) / scale).max()
+        for dt, s in sol.items()
+        if dt != 2.5e-6
+    }
     order = np.log2([err[8e-5] / err[4e-5], err[4e-5] / err[2e-5]])
     assert np.all(order > 3.5), (err, order)
 
@@ -109,7 +113,9 @@ def test_rk4_and_dop853_agree_on_the_base_case() -> None:
         assert np.abs(a[name].values - ref).max() <= 1e-5 * np.ptp(ref) + 1e-15, name
 
 
-def test_step_above_the_stability_limit_blows_up_and_is_caught(base_p: np.ndarray, q_eq: np.ndarray) -> None:
+def test_step_above_the_stability_limit_blows_up_and_is_caught(
+    base_p: np.ndarray, q_eq: np.ndarray
+) -> None:
     """The computed RK4 limit is sharp: 5 % below it the base case is stable over 0.2 s,
     5 % above it the integration blows up and the time of divergence is reported."""
     limit = rk4_stability_limit(q_eq, base_p)

@@ -8,6 +8,7 @@ import pytest
 
 from gearpipe import kernel as K
 from gearpipe import params
+from gearpipe.config import load_model
 from gearpipe.equilibrium import (
     static_equilibrium,
     static_parameters,
@@ -16,8 +17,6 @@ from gearpipe.equilibrium import (
 )
 from gearpipe.reference import mass_matrix
 
-from gearpipe.config import load_model
-
 
 def test_residual_vanishes(base_p: np.ndarray, q_eq: np.ndarray) -> None:
     res = static_residual(q_eq, base_p)
@@ -25,13 +24,19 @@ def test_residual_vanishes(base_p: np.ndarray, q_eq: np.ndarray) -> None:
     assert np.abs(res).max() < 1e-8 * weight
 
 
-def test_support_reaction_equals_weight(base_model: dict, base_p: np.ndarray, q_eq: np.ndarray) -> None:
+def test_support_reaction_equals_weight(
+    base_model: dict, base_p: np.ndarray, q_eq: np.ndarray
+) -> None:
     m = base_model
-    weight = m["g"] * (m["gear1"]["m"] + m["gear2"]["m"] + 2 * m["bearing1"]["mb"] + 2 * m["bearing2"]["mb"])
+    weight = m["g"] * (
+        m["gear1"]["m"] + m["gear2"]["m"] + 2 * m["bearing1"]["mb"] + 2 * m["bearing2"]["mb"]
+    )
     assert support_reaction(q_eq, base_p) == pytest.approx(weight, rel=1e-10)
 
 
-def test_closed_form_static_deflections(base_model: dict, base_p: np.ndarray, q_eq: np.ndarray) -> None:
+def test_closed_form_static_deflections(
+    base_model: dict, base_p: np.ndarray, q_eq: np.ndarray
+) -> None:
     """Shaft bending carries gear weight and mesh force; torsion carries Td; the mesh
     deflection is Td/(rb1 km) (static sag and twist in closed form)."""
     m, d = base_model, params.derive(base_model)

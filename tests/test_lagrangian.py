@@ -16,8 +16,8 @@ solved accelerations with ``gearpipe.kernel.rhs`` (and of M with
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 import numpy as np
 import pytest
@@ -47,7 +47,7 @@ class Symbolic:
         P = dict(zip(K.PARAM_NAMES, p))
         f = np.asarray(self.smooth(t, q, dq, p), dtype=float).reshape(N).copy()
         for k, s in enumerate(("1", "1", "2", "2")):  # bearings 1, 2: set I; 3, 4: set II
-            nb = int(round(P["nb" + s]))
+            nb = round(P["nb" + s])
             phi = P["wc" + s] * t + 2 * np.pi * np.arange(nb) / nb
             ix, iy = K.COORDS.index(f"xb{k + 1}"), K.COORDS.index(f"yb{k + 1}")
             gx, gy = self.ball_grad(q[ix], q[iy], phi, P["kb" + s], P["gam" + s])
@@ -205,7 +205,7 @@ def test_states_exercise_contact_and_separation(p: np.ndarray) -> None:
     for _ in range(N_STATES):
         t, q, _dq = random_state(rng)
         for k, s in enumerate(("1", "1", "2", "2")):
-            nb = int(round(P["nb" + s]))
+            nb = round(P["nb" + s])
             phi = P["wc" + s] * t + 2 * np.pi * np.arange(nb) / nb
             xb, yb = q[K.COORDS.index(f"xb{k + 1}")], q[K.COORDS.index(f"yb{k + 1}")]
             dj = xb * np.cos(phi) + yb * np.sin(phi) - P["gam" + s]

@@ -7,4 +7,6 @@ try:
 except PackageNotFoundError:  # pragma: no cover - source tree without an install
     __version__ = "0+unknown"
 
-REFERENCE = "Zhou, Ren, Song, Wen (2015), Int. J. Rotating Machinery, 371408, doi:10.1155/2015/371408"
+REFERENCE = (
+    "Zhou, Ren, Song, Wen (2015), Int. J. Rotating Machinery, 371408, doi:10.1155/2015/371408"
+)

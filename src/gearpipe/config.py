@@ -9,16 +9,19 @@ field name says otherwise (``n1`` in r/min, ``pressure_angle_deg`` in degrees).
 
 from __future__ import annotations
 
+import os
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from enum import Enum
 from pathlib import Path
-from typing import Any, Optional, Sequence
+from typing import Any
 
 from hydra.core.config_store import ConfigStore
 from omegaconf import MISSING, DictConfig, OmegaConf
 
-#: ``conf/`` of the source tree (the package is installed editable from it).
-CONF_DIR = Path(__file__).resolve().parents[2] / "conf"
+#: ``conf/`` of the source tree (the package is installed editable from it), or
+#: ``$GEARPIPE_CONF_DIR`` for a configuration kept elsewhere.
+CONF_DIR = Path(os.environ.get("GEARPIPE_CONF_DIR", Path(__file__).resolve().parents[2] / "conf"))
 
 
 @dataclass
@@ -74,7 +77,7 @@ class ModelConfig:
     Jd: float = MISSING  # driver inertia (kg m^2)
     Jl: float = MISSING  # load inertia (kg m^2)
     Td: float = MISSING  # input torque on the driver (N m)
-    Tl: Optional[float] = None  # load torque (N m); null: balances Td, Tl = Td rb2/rb1
+    Tl: float | None = None  # load torque (N m); null: balances Td, Tl = Td rb2/rb1
     gear1: GearConfig = field(default_factory=GearConfig)
     gear2: GearConfig = field(default_factory=GearConfig)
     shaft1: ShaftConfig = field(default_factory=ShaftConfig)
@@ -100,14 +103,14 @@ class SolverConfig:
     rtol: float = MISSING  # DOP853 relative tolerance (-)
     atol: float = MISSING  # DOP853 absolute tolerance (m, rad, m/s, rad/s)
     divergence_limit: float = MISSING  # any |coordinate| above this (m or rad) is divergence
-    progress: Optional[bool] = None  # progress bar; null: on when stderr is a terminal
+    progress: bool | None = None  # progress bar; null: on when stderr is a terminal
 
 
 @dataclass
 class Config:
     model: ModelConfig = field(default_factory=ModelConfig)
     solver: SolverConfig = field(default_factory=SolverConfig)
-    output: Optional[str] = None  # NetCDF path; null: run.nc in Hydra's job directory
+    output: str | None = None  # NetCDF path; null: run.nc in Hydra's job directory
 
 
 def register() -> None:

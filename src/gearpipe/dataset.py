@@ -12,15 +12,16 @@ from __future__ import annotations
 import datetime as _dt
 import os
 import tempfile
+from collections.abc import Mapping
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 import xarray as xr
 
 from . import REFERENCE, __version__
 from . import kernel as K
-from .params import Derived
+from .params import Derived, lookup
 
 _LONG = {
     "theta_d": "torsional vibration angle of the driver",
@@ -57,13 +58,6 @@ def _unit(name: str, velocity: bool = False) -> str:
     return base + "/s" if velocity else base
 
 
-def _lookup(model: Mapping[str, Any], path: str) -> Any:
-    node: Any = model
-    for part in path.split("."):
-        node = node[part]
-    return node
-
-
 def build(
     times: np.ndarray,
     states: np.ndarray,
@@ -88,11 +82,14 @@ def build(
                                              "long_name": _LONG[name]})  # fmt: skip
     model = config["model"]
     coords: dict[str, Any] = {
-        "time": ("time", times, {"units": "s", "long_name": "time since start of simulation",
-                                 "standard_name": "time"}),  # fmt: skip
+        "time": (
+            "time",
+            times,
+            {"units": "s", "long_name": "time since start of simulation", "standard_name": "time"},
+        ),
     }
     for name, path, units, long_name in SCALAR_COORDS:
-        coords[name] = ((), float(_lookup(model, path)), {"units": units, "long_name": long_name})
+        coords[name] = ((), float(lookup(model, path)), {"units": units, "long_name": long_name})
     d = derived
     attrs: dict[str, Any] = {
         "Conventions": "CF-1.10",
@@ -101,7 +98,7 @@ def build(
         "source": f"gearpipe {__version__}",
         "gearpipe_version": __version__,
         "references": REFERENCE,
-        "history": f"{_dt.datetime.now(_dt.timezone.utc).isoformat(timespec='seconds')}: "
+        "history": f"{_dt.datetime.now(_dt.UTC).isoformat(timespec='seconds')}: "
         f"created by gearpipe {__version__}",
         "config": config_yaml,
         "comment": "coordinates of eq 14 are vibrations about the rotation w t; "

@@ -19,6 +19,7 @@ from scipy.optimize import brentq, root
 
 from . import kernel as K
 from .params import rigid_body_mode, with_values
+from .reference import BEARINGS, ball_angles, bearing_force, generalized_forces, mass_matrix
 
 
 class EquilibriumError(RuntimeError):
@@ -34,8 +35,6 @@ def static_parameters(p: np.ndarray) -> np.ndarray:
 
 def static_residual(q: np.ndarray, p: np.ndarray) -> np.ndarray:
     """Generalised forces (N, N m) on the system at rest at t = 0 in configuration q."""
-    from .reference import generalized_forces
-
     return generalized_forces(0.0, q, np.zeros(K.NDOF), static_parameters(p))
 
 
@@ -48,8 +47,6 @@ def _accelerations(q: np.ndarray, p: np.ndarray) -> np.ndarray:
 
 def _bearing_sag(load: float, nb: int, kb: float, gamma0: float) -> float:
     """yb (m) at which the balls of one bearing (at t = 0) carry a vertical load (N, +up)."""
-    from .reference import ball_angles, bearing_force
-
     if load == 0.0:
         return 0.0
     phi = ball_angles(0.0, nb, 0.0)
@@ -63,7 +60,9 @@ def _bearing_sag(load: float, nb: int, kb: float, gamma0: float) -> float:
         hi *= 2
         if hi > 1.0:
             raise EquilibriumError(f"no bearing displacement carries a load of {load:.4g} N")
-    return brentq(f, 0.0, sign * hi, xtol=1e-16) if sign > 0 else brentq(f, sign * hi, 0.0, xtol=1e-16)
+    return (
+        brentq(f, 0.0, sign * hi, xtol=1e-16) if sign > 0 else brentq(f, sign * hi, 0.0, xtol=1e-16)
+    )
 
 
 def initial_guess(p: np.ndarray) -> np.ndarray:
@@ -102,7 +101,7 @@ def static_equilibrium(p: np.ndarray, tol: float = 1e-9) -> np.ndarray:
     units; raises :class:`EquilibriumError` if the residual does not vanish.
     """
     ps = static_parameters(p)
-    masses = np.array([_mass_diagonal(ps)[i] for i in range(K.NDOF)])
+    masses = np.diag(mass_matrix(0.0, np.zeros(K.NDOF), ps)).copy()
     u = rigid_body_mode(ps)
     w = u * masses
     scale = 1e-6  # unknowns in micrometres / microradians
@@ -129,21 +128,11 @@ def static_equilibrium(p: np.ndarray, tol: float = 1e-9) -> np.ndarray:
     return q
 
 
-def _mass_diagonal(p: np.ndarray) -> np.ndarray:
-    from .reference import mass_matrix
-
-    return np.diag(mass_matrix(0.0, np.zeros(K.NDOF), p)).copy()
-
-
 def support_reaction(q: np.ndarray, p: np.ndarray) -> float:
     """Total vertical force (N) of the balls on the four inner rings at t = 0."""
-    from .reference import ball_angles, bearing_force
-
     P = dict(zip(K.PARAM_NAMES, p.tolist()))
     total = 0.0
-    for ib, (xi, yi) in enumerate([(K.I_XB1, K.I_YB1), (K.I_XB2, K.I_YB2),
-                                   (K.I_XB3, K.I_YB3), (K.I_XB4, K.I_YB4)]):  # fmt: skip
-        s = "1" if ib < 2 else "2"
+    for xi, yi, s in BEARINGS:
         phi = ball_angles(0.0, int(P["nb" + s]), P["wc" + s])
         total += bearing_force(q[xi], q[yi], phi, P["kb" + s], P["gam" + s])[1]
     return float(total)

@@ -8,8 +8,8 @@ from __future__ import annotations
 
 import math
 import sys
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable, Optional
 
 import numpy as np
 
@@ -51,7 +51,7 @@ class Grid:
         return idx * self.dt
 
     @classmethod
-    def from_solver(cls, dt: float, t_end: float, t_keep: float, save_every: int) -> "Grid":
+    def from_solver(cls, dt: float, t_end: float, t_keep: float, save_every: int) -> Grid:
         """Grid of a solver configuration; t_end and t_keep must be multiples of the
         sampling interval dt save_every (raises ValueError naming the key otherwise)."""
         h = dt * save_every
@@ -70,7 +70,7 @@ def rk4(
     p: np.ndarray,
     grid: Grid,
     limit: float,
-    progress: Optional[bool] = None,
+    progress: bool | None = None,
     chunks: int = 50,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Classical RK4 from t = 0 with the compiled kernel; returns (times, states).
@@ -93,8 +93,9 @@ def rk4(
     if show:
         from tqdm import tqdm
 
-        bar = tqdm(total=round(total * grid.dt, 6), unit="s", desc="RK4 (simulated time)",
-                   leave=False)  # fmt: skip
+        bar = tqdm(total=total * grid.dt, desc="RK4", leave=False,
+                   bar_format="{desc}: {percentage:3.0f}%|{bar}| t = {n:.3f}/{total:.3f} s "
+                   "[{elapsed}<{remaining}]")  # fmt: skip
     try:
         i = 0
         while i < grid.first_saved:
@@ -136,7 +137,7 @@ def dop853(
     limit: float,
     rtol: float,
     atol: float,
-    fun: Optional[Callable[[float, np.ndarray], np.ndarray]] = None,
+    fun: Callable[[float, np.ndarray], np.ndarray] | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """scipy ``solve_ivp`` DOP853 from t = 0, sampled on the same grid as RK4.
 

@@ -60,6 +60,12 @@ NPARAM = len(PARAM_NAMES)
     P_KB1, P_GAM1, P_NB1, P_WC1, P_CD1, P_SD1, P_KB2, P_GAM2, P_NB2, P_WC2, P_CD2, P_SD2,
     P_KM, P_CM, P_EM, P_ER, P_WE, P_PHIE, P_TD, P_TL, P_G,
 ) = range(NPARAM)  # fmt: skip
+#: set II's entries mirror set I's, so the kernel reaches them as set I + _SET2
+_SET2 = P_KB2 - P_KB1
+assert (P_GAM2, P_NB2, P_WC2, P_CD2, P_SD2) == tuple(
+    i + _SET2 for i in (P_GAM1, P_NB1, P_WC1, P_CD1, P_SD1)
+)
+assert P_CB1 == P_MB1 + 1 and P_CB2 == P_MB2 + 1
 
 #: auxiliary outputs of :func:`forces`: mesh force and the ball forces on each inner ring (N)
 FORCE_NAMES = ("Fm", "Fx1", "Fy1", "Fx2", "Fy2", "Fx3", "Fy3", "Fx4", "Fy4", "delta")
@@ -67,7 +73,10 @@ NFORCE = len(FORCE_NAMES)
 
 
 @njit(cache=True, inline="always")
-def bearing_force(xb, yb, c0, s0, nb, cd, sd, kb, gamma0):  # type: ignore[no-untyped-def]
+def bearing_force(
+    xb: float, yb: float, c0: float, s0: float, nb: int, cd: float, sd: float, kb: float,
+    gamma0: float,
+) -> tuple[float, float]:  # fmt: skip
     """Ball forces on the inner ring (N) at displacement (xb, yb) (m), eq 10-13.
 
     ``c0, s0`` are cos/sin of the cage angle of ball 1, ``cd, sd`` of the pitch 2 pi/Nb;
@@ -88,7 +97,7 @@ def bearing_force(xb, yb, c0, s0, nb, cd, sd, kb, gamma0):  # type: ignore[no-un
 
 
 @njit(cache=True)
-def rhs(t, s, p, out):  # type: ignore[no-untyped-def]
+def rhs(t: float, s: np.ndarray, p: np.ndarray, out: np.ndarray) -> None:
     """ds/dt of the 32-state system at time t (s); writes into ``out``."""
     q = s[:NDOF]
     v = s[NDOF:]
@@ -151,7 +160,7 @@ def rhs(t, s, p, out):  # type: ignore[no-untyped-def]
     acc[I_THL] = (tq2 - p[P_TL]) / p[P_JL]
 
     # gear 1: generalised forces, then the coupled 3x3 mass block solved in closed form.
-    # d(G1)/d(phi1) = (ga, gb) = (-rho1 sin, -rho1 cos); centripetal term m rho om^2 along the offset
+    # d(G1)/d(phi1) = (ga, gb) = (-rho1 sin, -rho1 cos); centripetal m rho om^2 along the offset
     ga = -rho1 * s1
     gb = -rho1 * c1
     fx = -fsx1 + m1 * rho1 * c1 * om1 * om1
@@ -173,35 +182,38 @@ def rhs(t, s, p, out):  # type: ignore[no-untyped-def]
     acc[I_X2] = fx / m2 - ga * tdd
     acc[I_Y2] = fy / m2 - gb * tdd
 
-    # bearings: shaft reaction + ball forces + damping to the fixed outer ring + gravity
-    nb1 = int(p[P_NB1])
-    nb2 = int(p[P_NB2])
+    # bearings: shaft reaction + ball forces + damping to the fixed outer ring + gravity;
+    # the two bearings of a shaft share the cage angle w_cage t
     ph = p[P_WC1] * t
-    cc = math.cos(ph)
-    sc = math.sin(ph)
-    mb = p[P_MB1]
-    cb = p[P_CB1]
-    bx, by = bearing_force(q[I_XB1], q[I_YB1], cc, sc, nb1, p[P_CD1], p[P_SD1], p[P_KB1], p[P_GAM1])
-    acc[I_XB1] = (a1 * fsx1 + bx - cb * v[I_XB1]) / mb
-    acc[I_YB1] = (a1 * fsy1 + by - cb * v[I_YB1]) / mb - g
-    bx, by = bearing_force(q[I_XB2], q[I_YB2], cc, sc, nb1, p[P_CD1], p[P_SD1], p[P_KB1], p[P_GAM1])
-    acc[I_XB2] = (b1 * fsx1 + bx - cb * v[I_XB2]) / mb
-    acc[I_YB2] = (b1 * fsy1 + by - cb * v[I_YB2]) / mb - g
+    cc, sc = math.cos(ph), math.sin(ph)
+    _bearing(q, v, acc, I_XB1, a1 * fsx1, a1 * fsy1, cc, sc, p, P_MB1, g)
+    _bearing(q, v, acc, I_XB2, b1 * fsx1, b1 * fsy1, cc, sc, p, P_MB1, g)
     ph = p[P_WC2] * t
-    cc = math.cos(ph)
-    sc = math.sin(ph)
-    mb = p[P_MB2]
-    cb = p[P_CB2]
-    bx, by = bearing_force(q[I_XB3], q[I_YB3], cc, sc, nb2, p[P_CD2], p[P_SD2], p[P_KB2], p[P_GAM2])
-    acc[I_XB3] = (a2 * fsx2 + bx - cb * v[I_XB3]) / mb
-    acc[I_YB3] = (a2 * fsy2 + by - cb * v[I_YB3]) / mb - g
-    bx, by = bearing_force(q[I_XB4], q[I_YB4], cc, sc, nb2, p[P_CD2], p[P_SD2], p[P_KB2], p[P_GAM2])
-    acc[I_XB4] = (b2 * fsx2 + bx - cb * v[I_XB4]) / mb
-    acc[I_YB4] = (b2 * fsy2 + by - cb * v[I_YB4]) / mb - g
+    cc, sc = math.cos(ph), math.sin(ph)
+    _bearing(q, v, acc, I_XB3, a2 * fsx2, a2 * fsy2, cc, sc, p, P_MB2, g)
+    _bearing(q, v, acc, I_XB4, b2 * fsx2, b2 * fsy2, cc, sc, p, P_MB2, g)
+
+
+@njit(cache=True, inline="always")
+def _bearing(
+    q: np.ndarray, v: np.ndarray, acc: np.ndarray, ix: int, shaft_x: float, shaft_y: float,
+    c0: float, s0: float, p: np.ndarray, base: int, g: float,
+) -> None:  # fmt: skip
+    """Acceleration of the bearing whose x coordinate is q[ix] (y follows): shaft force
+    (N), ball forces, damping to ground; ``base`` = P_MB1 or P_MB2 selects the set."""
+    mb, cb = p[base], p[base + 1]  # the layout keeps mb, cb of a set together
+    off = 0 if base == P_MB1 else _SET2
+    bx, by = bearing_force(q[ix], q[ix + 1], c0, s0, int(p[P_NB1 + off]), p[P_CD1 + off],
+                           p[P_SD1 + off], p[P_KB1 + off], p[P_GAM1 + off])  # fmt: skip
+    acc[ix] = (shaft_x + bx - cb * v[ix]) / mb
+    acc[ix + 1] = (shaft_y + by - cb * v[ix + 1]) / mb - g
 
 
 @njit(cache=True)
-def rk4_steps(s, i0, n_steps, dt, p, limit, save_every, out):  # type: ignore[no-untyped-def]
+def rk4_steps(
+    s: np.ndarray, i0: int, n_steps: int, dt: float, p: np.ndarray, limit: float,
+    save_every: int, out: np.ndarray,
+) -> int:  # fmt: skip
     """Advance ``s`` in place by ``n_steps`` classical RK4 steps from t = i0 dt.
 
     Stores the state after every ``save_every``-th step in consecutive rows of ``out``
@@ -244,7 +256,7 @@ def rk4_steps(s, i0, n_steps, dt, p, limit, save_every, out):  # type: ignore[no
 
 
 @njit(cache=True)
-def forces(times, states, p):  # type: ignore[no-untyped-def]
+def forces(times: np.ndarray, states: np.ndarray, p: np.ndarray) -> np.ndarray:
     """Mesh force F_m (N), ball forces on the four inner rings (N) and mesh deflection (m).
 
     ``states`` has one row per time; returns an array (len(times), NFORCE) in the order of
@@ -271,17 +283,11 @@ def forces(times, states, p):  # type: ignore[no-untyped-def]
         res[k, 0] = p[P_KM] * delta + p[P_CM] * ddelta
         res[k, 9] = delta
         for ib in range(4):
-            if ib < 2:
-                ph = p[P_WC1] * t
-                nb = int(p[P_NB1])
-                cd, sd, kb, gam = p[P_CD1], p[P_SD1], p[P_KB1], p[P_GAM1]
-            else:
-                ph = p[P_WC2] * t
-                nb = int(p[P_NB2])
-                cd, sd, kb, gam = p[P_CD2], p[P_SD2], p[P_KB2], p[P_GAM2]
-            fx, fy = bearing_force(
-                q[I_XB1 + 2 * ib], q[I_YB1 + 2 * ib], math.cos(ph), math.sin(ph), nb, cd, sd, kb, gam
-            )
+            off = 0 if ib < 2 else _SET2
+            ph = p[P_WC1 + off] * t
+            fx, fy = bearing_force(q[I_XB1 + 2 * ib], q[I_YB1 + 2 * ib], math.cos(ph),
+                                   math.sin(ph), int(p[P_NB1 + off]), p[P_CD1 + off],
+                                   p[P_SD1 + off], p[P_KB1 + off], p[P_GAM1 + off])  # fmt: skip
             res[k, 1 + 2 * ib] = fx
             res[k, 2 + 2 * ib] = fy
     return res

@@ -15,6 +15,7 @@ import numpy as np
 from . import kernel as K
 from .equilibrium import static_parameters
 from .params import with_values
+from .reference import mass_matrix
 
 #: central-difference steps: 1e-11 m or rad for positions, 1e-8 m/s or rad/s for velocities
 _STEP = np.concatenate([np.full(K.NDOF, 1e-11), np.full(K.NDOF, 1e-8)])
@@ -52,8 +53,6 @@ class Modes:
 
 def modes(q_eq: np.ndarray, p: np.ndarray) -> Modes:
     """Undamped modes of the system linearised at the equilibrium q_eq."""
-    from .reference import mass_matrix
-
     ps = undamped(static_parameters(p))
     s = np.concatenate([q_eq, np.zeros(K.NDOF)])
     A = -jacobian(s, ps)[K.NDOF :, : K.NDOF]  # M^-1 K

@@ -8,8 +8,9 @@ nowhere else (READING.md decisions 1-5).
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import asdict, dataclass
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 
@@ -51,7 +52,8 @@ class Derived:
         return asdict(self)
 
 
-def _get(m: Mapping[str, Any], path: str) -> Any:
+def lookup(m: Mapping[str, Any], path: str) -> Any:
+    """Value at a dotted path of a nested mapping (``lookup(model, "gear1.rho")``)."""
     node: Any = m
     for part in path.split("."):
         node = node[part]
@@ -77,29 +79,29 @@ def validate_model(model: Mapping[str, Any]) -> None:
     """Raise :class:`ConfigError` naming the first parameter that is not physical."""
 
     def bad(path: str, why: str) -> ConfigError:
-        return ConfigError(f"model.{path}={_get(model, path)!r}: {why}")
+        return ConfigError(f"model.{path}={lookup(model, path)!r}: {why}")
 
     for path in _POSITIVE + _NONNEGATIVE + _RATIOS + ["Td"]:
-        value = _get(model, path)
+        value = lookup(model, path)
         if not math.isfinite(float(value)):
             raise bad(path, "must be a finite number")
     for path in _POSITIVE:
-        if _get(model, path) <= 0:
+        if lookup(model, path) <= 0:
             raise bad(path, "must be positive")
     for path in _NONNEGATIVE:
-        if _get(model, path) < 0:
+        if lookup(model, path) < 0:
             raise bad(path, "must not be negative")
     for path in _RATIOS:
-        if not 0 <= _get(model, path) < 1:
+        if not 0 <= lookup(model, path) < 1:
             raise bad(path, "a damping ratio must lie in [0, 1)")
     for path in _COUNTS:
-        if _get(model, path) < 1:
+        if lookup(model, path) < 1:
             raise bad(path, "must be at least 1")
     if not 0 < model["pressure_angle_deg"] < 90:
         raise bad("pressure_angle_deg", "must lie in (0, 90) degrees")
     for shaft in ("shaft1", "shaft2"):
         for key in ("xi_first", "xi_second"):
-            if not 0 <= _get(model, f"{shaft}.{key}") <= 1:
+            if not 0 <= lookup(model, f"{shaft}.{key}") <= 1:
                 raise bad(f"{shaft}.{key}", "a position weight must lie in [0, 1]")
 
 

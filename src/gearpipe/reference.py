@@ -13,6 +13,14 @@ import numpy as np
 
 from . import kernel as K
 
+#: the four bearings: (x index, y index, suffix of their set's parameters)
+BEARINGS = (
+    (K.I_XB1, K.I_YB1, "1"),
+    (K.I_XB2, K.I_YB2, "1"),
+    (K.I_XB3, K.I_YB3, "2"),
+    (K.I_XB4, K.I_YB4, "2"),
+)
+
 
 def _par(p: np.ndarray) -> dict[str, float]:
     return dict(zip(K.PARAM_NAMES, p.tolist()))
@@ -36,10 +44,8 @@ def mass_matrix(t: float, q: np.ndarray, p: np.ndarray) -> np.ndarray:
     M = np.zeros((K.NDOF, K.NDOF))
     M[K.I_THD, K.I_THD] = P["Jd"]
     M[K.I_THL, K.I_THL] = P["Jl"]
-    for ib, (xi, yi) in enumerate([(K.I_XB1, K.I_YB1), (K.I_XB2, K.I_YB2),
-                                   (K.I_XB3, K.I_YB3), (K.I_XB4, K.I_YB4)]):  # fmt: skip
-        mb = P["mb1"] if ib < 2 else P["mb2"]
-        M[xi, xi] = M[yi, yi] = mb
+    for xi, yi, s in BEARINGS:
+        M[xi, xi] = M[yi, yi] = P["mb" + s]
     for (ix, iy, it), m, J, rho, w, sgn in [
         ((K.I_X1, K.I_Y1, K.I_TH1), P["m1"], P["J1"], P["rho1"], P["w1"], -1.0),
         ((K.I_X2, K.I_Y2, K.I_TH2), P["m2"], P["J2"], P["rho2"], P["w2"], +1.0),
@@ -62,14 +68,33 @@ def generalized_forces(t: float, q: np.ndarray, dq: np.ndarray, p: np.ndarray) -
     Q[K.I_THD] += P["Td"]
     Q[K.I_THL] -= P["Tl"]
     # shaft torsion (spring + damper between driver and gear 1, gear 2 and load)
-    for i, j, k, c in [(K.I_THD, K.I_TH1, P["kt1"], P["ct1"]), (K.I_TH2, K.I_THL, P["kt2"], P["ct2"])]:
+    for i, j, k, c in [
+        (K.I_THD, K.I_TH1, P["kt1"], P["ct1"]),
+        (K.I_TH2, K.I_THL, P["kt2"], P["ct2"]),
+    ]:
         f = k * (q[i] - q[j]) + c * (dq[i] - dq[j])
         Q[i] -= f
         Q[j] += f
     # shaft bending: gear point relative to the chord a xb_first + b xb_second
     for ig, ib1, ib2, k, c, a, b in [
-        ((K.I_X1, K.I_Y1), (K.I_XB1, K.I_YB1), (K.I_XB2, K.I_YB2), P["ks1"], P["cs1"], P["a1"], P["b1"]),
-        ((K.I_X2, K.I_Y2), (K.I_XB3, K.I_YB3), (K.I_XB4, K.I_YB4), P["ks2"], P["cs2"], P["a2"], P["b2"]),
+        (
+            (K.I_X1, K.I_Y1),
+            (K.I_XB1, K.I_YB1),
+            (K.I_XB2, K.I_YB2),
+            P["ks1"],
+            P["cs1"],
+            P["a1"],
+            P["b1"],
+        ),
+        (
+            (K.I_X2, K.I_Y2),
+            (K.I_XB3, K.I_YB3),
+            (K.I_XB4, K.I_YB4),
+            P["ks2"],
+            P["cs2"],
+            P["a2"],
+            P["b2"],
+        ),
     ]:
         for d in range(2):
             e = q[ig[d]] - a * q[ib1[d]] - b * q[ib2[d]]
@@ -93,9 +118,7 @@ def generalized_forces(t: float, q: np.ndarray, dq: np.ndarray, p: np.ndarray) -
     delta, ddelta, grad = mesh_deflection(t, q, dq, p)
     Q -= (P["km"] * delta + P["cm"] * ddelta) * grad
     # bearings: balls, damping to ground, gravity
-    for ib, (xi, yi) in enumerate([(K.I_XB1, K.I_YB1), (K.I_XB2, K.I_YB2),
-                                   (K.I_XB3, K.I_YB3), (K.I_XB4, K.I_YB4)]):  # fmt: skip
-        s = "1" if ib < 2 else "2"
+    for xi, yi, s in BEARINGS:
         phi = ball_angles(t, int(P["nb" + s]), P["wc" + s])
         Q[[xi, yi]] += bearing_force(q[xi], q[yi], phi, P["kb" + s], P["gam" + s])
         Q[[xi, yi]] -= P["cb" + s] * dq[[xi, yi]]
@@ -147,7 +170,10 @@ def energy(t: float, s: np.ndarray, p: np.ndarray) -> float:
     v[K.I_TH2] += P["w2"]
     v[K.I_THL] += P["w2"]
     T = 0.5 * v @ M @ v
-    U = 0.5 * P["kt1"] * (q[K.I_THD] - q[K.I_TH1]) ** 2 + 0.5 * P["kt2"] * (q[K.I_TH2] - q[K.I_THL]) ** 2
+    U = (
+        0.5 * P["kt1"] * (q[K.I_THD] - q[K.I_TH1]) ** 2
+        + 0.5 * P["kt2"] * (q[K.I_TH2] - q[K.I_THL]) ** 2
+    )
     for ig, ib1, ib2, k, a, b in [
         ((K.I_X1, K.I_Y1), (K.I_XB1, K.I_YB1), (K.I_XB2, K.I_YB2), P["ks1"], P["a1"], P["b1"]),
         ((K.I_X2, K.I_Y2), (K.I_XB3, K.I_YB3), (K.I_XB4, K.I_YB4), P["ks2"], P["a2"], P["b2"]),
@@ -160,9 +186,7 @@ def energy(t: float, s: np.ndarray, p: np.ndarray) -> float:
     phi2 = P["w2"] * t + q[K.I_TH2]
     U += P["m1"] * P["g"] * (q[K.I_Y1] - P["rho1"] * np.sin(phi1))
     U += P["m2"] * P["g"] * (q[K.I_Y2] + P["rho2"] * np.sin(phi2))
-    for ib, (xi, yi) in enumerate([(K.I_XB1, K.I_YB1), (K.I_XB2, K.I_YB2),
-                                   (K.I_XB3, K.I_YB3), (K.I_XB4, K.I_YB4)]):  # fmt: skip
-        s_ = "1" if ib < 2 else "2"
+    for xi, yi, s_ in BEARINGS:
         phi = ball_angles(t, int(P["nb" + s_]), P["wc" + s_])
         d = q[xi] * np.cos(phi) + q[yi] * np.sin(phi) - P["gam" + s_]
         U += (0.4 * P["kb" + s_] * np.where(d > 0, np.abs(d), 0.0) ** 2.5).sum()

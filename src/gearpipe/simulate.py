@@ -14,8 +14,9 @@ import logging
 import math
 import sys
 import time
+from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 import xarray as xr
@@ -62,7 +63,7 @@ def validate(config: Mapping[str, Any]) -> None:
 
 def run(cfg: DictConfig | Mapping[str, Any]) -> xr.Dataset:
     """Simulate one configuration and return its Dataset (nothing is written)."""
-    config = job_config(cfg) if isinstance(cfg, DictConfig) else dict(cfg)
+    config: dict[str, Any] = job_config(cfg) if isinstance(cfg, DictConfig) else dict(cfg)
     validate(config)
     model, solver = config["model"], config["solver"]
     d = derive(model)
@@ -167,7 +168,7 @@ def prevalidate(argv: Sequence[str]) -> None:
             continue
         if o.is_sweep_override():
             sweeps.append((o.get_key_element(), list(o.sweep_string_iterator())))
-        else:
+        elif o.input_line is not None:
             fixed.append(o.input_line)
     variants = [fixed + [f"{k}={vals[0]}" for k, vals in sweeps]]
     for i, (_, vals) in enumerate(sweeps):
