@@ -54,6 +54,9 @@ BAD = [
     (["model.damping.xi_b=-0.01"], "model.damping.xi_b"),
     (["model.bearing1.gamma0=-1e-7"], "model.bearing1.gamma0"),
     (["model.gear1.mass=1"], "model.gear1.mass"),
+    (["+model.gear1.mass=1"], "model.gear1.mass"),
+    (["++model.foo=1"], "model.foo"),
+    (["+extra=1"], "extra"),
     (["model.n1=fast"], "model.n1"),
     (["solver.t_keep=2.0"], "solver.t_keep"),
     (["solver.dt=3e-5"], "solver.t_end"),  # 1.6 s is not a whole number of samples
@@ -76,6 +79,7 @@ def test_bad_input_is_one_line_naming_the_parameter(args: list[str], name: str, 
     [
         (["model.gear1.m=-1"], "model.gear1.m"),
         (["model.gear1.mass=1"], "model.gear1.mass"),
+        (["+model.gear1.mass=1"], "unknown parameter 'model.gear1.mass'"),
         (["solver.dt=5e-4", "solver.save_every=1"], "solver.dt"),  # above the RK4 limit
         (["model.gear2.rho=1e-3", "solver.t_end=0.2", "solver.t_keep=0.1"], "diverged at t = "),
     ],

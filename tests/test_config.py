@@ -9,7 +9,7 @@ from hydra.errors import ConfigCompositionException
 from omegaconf.errors import ValidationError
 
 from gearpipe import params
-from gearpipe.config import load, load_model
+from gearpipe.config import UnknownKeyError, load, load_model
 
 SWEPT = {
     "model.n1": 700.0,
@@ -41,6 +41,8 @@ def test_output_override() -> None:
 def test_unknown_key_and_wrong_type_fail_at_load() -> None:
     with pytest.raises(ConfigCompositionException):
         load(["model.gear1.mass=1"])
+    with pytest.raises(UnknownKeyError, match=r"model\.gear1\.mass"):
+        load(["+model.gear1.mass=1"])
     with pytest.raises((ConfigCompositionException, ValidationError)):
         load(["model.n1=fast"])
     with pytest.raises((ConfigCompositionException, ValidationError)):
@@ -72,3 +74,24 @@ def test_speed_override_moves_every_frequency() -> None:
     d = params.derive(load_model(["model.n1=700"]))
     assert (d.f1, d.f2, d.fm) == pytest.approx((700 / 60, 2800 / 60, 700 * 100 / 60))
     assert d.f3 == pytest.approx(14 * (2 * math.pi * 700 / 60) * 0.2 / 0.45 / (2 * math.pi))
+
+
+TABLE1 = {  # Zhou et al. (2015), Table 1, as printed (SI)
+    "gear1.z": 100, "gear2.z": 25, "gear1.m": 667.8, "gear2.m": 141.1,
+    "gear1.J": 44.4, "gear2.J": 0.207, "module": 8e-3, "gear1.rho": 2e-6, "gear2.rho": 2e-5,
+    "mesh.km": 6e8, "damping.xi_m": 0.1, "mesh.e_m": 2e-5, "mesh.e_r": 3e-5,
+    "shaft1.ks": 2.5e8, "shaft2.ks": 1.6e7, "damping.xi_s": 0.07,
+    "shaft1.kt": 4.3e8, "shaft2.kt": 2.5e7, "damping.xi_t": 0.07, "Jd": 17.8, "Jl": 5.3,
+    "n1": 500.0, "shaft1.xi_first": 0.5, "shaft1.xi_second": 0.5,
+    "shaft2.xi_first": 0.5, "shaft2.xi_second": 0.5,
+    "bearing1.mb": 115.2, "bearing2.mb": 73.2, "bearing1.kbx": 6e10, "bearing2.kbx": 2e10,
+    "damping.xi_b": 0.01, "bearing1.kb": 13e9, "bearing2.kb": 10e9,
+    "bearing1.Nb": 14, "bearing2.Nb": 10, "bearing1.R": 0.25, "bearing1.r": 0.2,
+    "bearing2.R": 0.125, "bearing2.r": 0.1, "bearing1.gamma0": 2e-7, "bearing2.gamma0": 5e-7,
+}  # fmt: skip
+
+
+def test_base_model_holds_table1() -> None:
+    model = load_model()
+    for path, value in TABLE1.items():
+        assert params.lookup(model, path) == pytest.approx(value, rel=1e-12), path

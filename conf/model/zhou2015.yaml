@@ -57,6 +57,8 @@ mesh:
   e_m: 2.0e-5             # mean static transmission error (m)
   e_r: 3.0e-5             # transmission error amplitude (m)
   phi_e: 0.0              # transmission error phase (rad)  [READING 2]
+  # Table 1's "angular speed w_e = 2000" is not used: w_e = 2 pi n1 z1/60 (fm = 833.3 Hz at
+  # 500 r/min, as the text says) is derived in gearpipe.params            [READING 2]
 
 damping:                  # damping ratios; coefficients derived in gearpipe.params  [READING 3]
   xi_m: 0.1

@@ -124,16 +124,41 @@ def register() -> None:
 register()
 
 
+class UnknownKeyError(KeyError):
+    """A configuration key that the schema does not have (e.g. added with ``+key=``)."""
+
+    def __str__(self) -> str:
+        return str(self.args[0])
+
+
+def check_schema(cfg: DictConfig) -> None:
+    """Raise :class:`UnknownKeyError` naming a key the schema lacks.
+
+    Hydra lets ``+model.foo=1`` append a key even to a structured node; merging the
+    resolved values back into a fresh schema catches it.
+    """
+    from omegaconf.errors import ConfigKeyError
+
+    values = OmegaConf.to_container(cfg, resolve=True, enum_to_str=True)
+    try:
+        OmegaConf.merge(OmegaConf.structured(Config), values)
+    except ConfigKeyError as e:
+        reason = str(e.msg).strip().splitlines()[0]
+        raise UnknownKeyError(f"unknown parameter '{e.full_key}' ({reason})") from None
+
+
 def load(overrides: Sequence[str] = (), config_name: str = "config") -> DictConfig:
     """Compose ``conf/<config_name>.yaml`` with Hydra overrides (``["model.n1=700"]``).
 
-    Raises Hydra's ``ConfigCompositionException`` / OmegaConf's ``ValidationError`` for an
-    unknown key or a value of the wrong type.
+    Raises Hydra's ``ConfigCompositionException`` / OmegaConf's ``ValidationError`` for a
+    value of the wrong type or a key that is not in the schema, :class:`UnknownKeyError`
+    for a key appended with ``+``.
     """
     from hydra import compose, initialize_config_dir
 
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3", job_name="gearpipe"):
         cfg = compose(config_name=config_name, overrides=list(overrides))
+    check_schema(cfg)
     return cfg
 
 

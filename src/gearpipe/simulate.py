@@ -24,7 +24,7 @@ from omegaconf import DictConfig
 
 from . import dataset
 from . import kernel as K
-from .config import CONF_DIR, job_config, load, to_yaml
+from .config import CONF_DIR, UnknownKeyError, check_schema, job_config, load, to_yaml
 from .equilibrium import EquilibriumError, static_equilibrium
 from .integrate import DivergenceError, Grid, dop853, rk4
 from .linear import modes, rk4_stability_limit
@@ -134,16 +134,22 @@ def _app(cfg: DictConfig) -> None:
     out = _output_path(cfg)
     t0 = time.perf_counter()
     try:
+        check_schema(cfg)
         simulate_to_file(cfg, out)
-    except USER_ERRORS as e:
+    except (*USER_ERRORS, UnknownKeyError) as e:
         _fail(str(e))
     log.info("wrote %s in %.2f s", out, time.perf_counter() - t0)
 
 
 def _composition_message(e: BaseException) -> str:
     """One line from a Hydra/OmegaConf composition error."""
+    from omegaconf.errors import ConfigAttributeError, ConfigKeyError
+
+    cause = e.__cause__ or (None if e.__suppress_context__ else e.__context__)
+    if isinstance(cause, (ConfigKeyError, ConfigAttributeError)) and cause.full_key:
+        reason = str(cause.msg).strip().splitlines()[0]
+        return f"unknown parameter '{cause.full_key}' ({reason})"
     lines = [str(e).strip().splitlines()[0]] if str(e).strip() else []
-    cause = e.__cause__ or e.__context__
     if cause is not None and str(cause).strip():
         lines.append(str(cause).strip().splitlines()[0])
     return " ".join(lines) or type(e).__name__
