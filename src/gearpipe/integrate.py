@@ -46,9 +46,9 @@ class Grid:
 
     @property
     def times(self) -> np.ndarray:
-        """Stored times (s)."""
+        """Stored times (s), rounded to 1e-12 s so that t = 1.3 reads as 1.3."""
         idx = np.arange(self.first_saved, self.n_steps, self.save_every)
-        return idx * self.dt
+        return np.round(idx * self.dt, 12)
 
     @classmethod
     def from_solver(cls, dt: float, t_end: float, t_keep: float, save_every: int) -> Grid:

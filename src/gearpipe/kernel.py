@@ -96,6 +96,26 @@ def bearing_force(
     return fx, fy
 
 
+@njit(cache=True, inline="always")
+def _mesh(
+    t: float, q: np.ndarray, v: np.ndarray, c1: float, s1: float, c2: float, s2: float,
+    p: np.ndarray,
+) -> tuple[float, float, float, float]:  # fmt: skip
+    """Mesh force F_m = km delta + cm d(delta)/dt (N), deflection delta (m, eq 3), and
+    d(delta)/d(theta1), d(delta)/d(theta2) (m); c1, s1, c2, s2: cos/sin of phi1, phi2."""
+    w1, w2, rho1, rho2 = p[P_W1], p[P_W2], p[P_RHO1], p[P_RHO2]
+    rb1, rb2 = p[P_RB1], p[P_RB2]
+    phe = p[P_WE] * t + p[P_PHIE]
+    e = p[P_EM] + p[P_ER] * math.sin(phe)  # static transmission error (eq 5)
+    de = p[P_ER] * p[P_WE] * math.cos(phe)
+    d_th1 = rb1 - rho1 * c1
+    d_th2 = -rb2 - rho2 * c2
+    delta = q[I_Y1] - q[I_Y2] + rb1 * q[I_TH1] - rb2 * q[I_TH2] - rho1 * s1 - rho2 * s2 - e
+    ddelta = v[I_Y1] - v[I_Y2] + d_th1 * v[I_TH1] + d_th2 * v[I_TH2]
+    ddelta += -rho1 * c1 * w1 - rho2 * c2 * w2 - de
+    return p[P_KM] * delta + p[P_CM] * ddelta, delta, d_th1, d_th2
+
+
 @njit(cache=True)
 def rhs(t: float, s: np.ndarray, p: np.ndarray, out: np.ndarray) -> None:
     """ds/dt of the 32-state system at time t (s); writes into ``out``."""
@@ -122,18 +142,8 @@ def rhs(t: float, s: np.ndarray, p: np.ndarray, out: np.ndarray) -> None:
     m2 = p[P_M2]
     g = p[P_G]
 
-    # mesh (eq 3-5): delta and d(delta)/dt along the line of action
-    phe = p[P_WE] * t + p[P_PHIE]
-    e = p[P_EM] + p[P_ER] * math.sin(phe)
-    de = p[P_ER] * p[P_WE] * math.cos(phe)
-    rb1 = p[P_RB1]
-    rb2 = p[P_RB2]
-    d_th1 = rb1 - rho1 * c1  # d(delta)/d(theta1)
-    d_th2 = -rb2 - rho2 * c2  # d(delta)/d(theta2)
-    delta = q[I_Y1] - q[I_Y2] + rb1 * q[I_TH1] - rb2 * q[I_TH2] - rho1 * s1 - rho2 * s2 - e
-    ddelta = v[I_Y1] - v[I_Y2] + d_th1 * v[I_TH1] + d_th2 * v[I_TH2]
-    ddelta += -rho1 * c1 * w1 - rho2 * c2 * w2 - de
-    fm = p[P_KM] * delta + p[P_CM] * ddelta
+    # mesh (eq 3-5)
+    fm, _, d_th1, d_th2 = _mesh(t, q, v, c1, s1, c2, s2, p)
 
     # shafts: bending relative to the bearing chord, torsion to driver / load
     a1 = p[P_A1]
@@ -270,17 +280,9 @@ def forces(times: np.ndarray, states: np.ndarray, p: np.ndarray) -> np.ndarray:
         v = states[k, NDOF:]
         phi1 = p[P_W1] * t + q[I_TH1]
         phi2 = p[P_W2] * t + q[I_TH2]
-        c1 = math.cos(phi1)
-        c2 = math.cos(phi2)
-        phe = p[P_WE] * t + p[P_PHIE]
-        e = p[P_EM] + p[P_ER] * math.sin(phe)
-        de = p[P_ER] * p[P_WE] * math.cos(phe)
-        delta = q[I_Y1] - q[I_Y2] + p[P_RB1] * q[I_TH1] - p[P_RB2] * q[I_TH2]
-        delta += -p[P_RHO1] * math.sin(phi1) - p[P_RHO2] * math.sin(phi2) - e
-        ddelta = v[I_Y1] - v[I_Y2] + (p[P_RB1] - p[P_RHO1] * c1) * v[I_TH1]
-        ddelta += (-p[P_RB2] - p[P_RHO2] * c2) * v[I_TH2]
-        ddelta += -p[P_RHO1] * c1 * p[P_W1] - p[P_RHO2] * c2 * p[P_W2] - de
-        res[k, 0] = p[P_KM] * delta + p[P_CM] * ddelta
+        fm, delta, _, _ = _mesh(t, q, v, math.cos(phi1), math.sin(phi1), math.cos(phi2),
+                                math.sin(phi2), p)  # fmt: skip
+        res[k, 0] = fm
         res[k, 9] = delta
         for ib in range(4):
             off = 0 if ib < 2 else _SET2

@@ -70,7 +70,7 @@ def run(cfg: DictConfig | Mapping[str, Any]) -> xr.Dataset:
     p = pack(model)
     q0 = static_equilibrium(p)
     dt_max = rk4_stability_limit(q0, p)
-    method = str(solver["method"])
+    method = str(getattr(solver["method"], "value", solver["method"]))  # Enum or its name
     if method == "rk4" and solver["dt"] > dt_max:
         raise ConfigError(
             f"solver.dt={solver['dt']!r}: above the RK4 stability limit {dt_max:.4g} s of "
