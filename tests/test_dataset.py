@@ -51,6 +51,10 @@ def test_attributes(short_run: xr.Dataset) -> None:
     for key in ("f1_Hz", "f2_Hz", "f3_Hz", "f4_Hz", "fm_Hz"):
         assert a[key] > 0
     assert a["natural_frequencies_Hz"][-1] > 1000
+    derived = yaml.safe_load(a["derived"])
+    assert derived["rb1"] == pytest.approx(0.37588, abs=1e-5) and derived["Tl"] == pytest.approx(
+        200
+    )
 
 
 def test_mesh_force_equals_kernel_balance(short_run: xr.Dataset) -> None:

@@ -18,6 +18,7 @@ from typing import Any
 
 import numpy as np
 import xarray as xr
+import yaml
 
 from . import REFERENCE, __version__
 from . import kernel as K
@@ -110,6 +111,9 @@ def build(
         "fm_Hz": d.fm,
         "frequencies_note": "f1, f2 rotational (n/60); f3, f4 variable-compliance of bearing "
         "sets I, II (Nb w_cage / 2 pi); fm mesh (n1 z1/60); all in Hz",
+        "derived": yaml.safe_dump(d.as_dict(), sort_keys=False),
+        "derived_note": "quantities derived from config (gearpipe.params.Derived): SI units, "
+        "frequencies in Hz, n2 in r/min",
     }
     if extra_attrs:
         attrs.update(extra_attrs)
