@@ -22,6 +22,13 @@ BEARINGS = (
 )
 
 
+#: the two shafts: (gear x, y), (first bearing x, y), (second bearing x, y), suffix
+SHAFTS = (
+    ((K.I_X1, K.I_Y1), (K.I_XB1, K.I_YB1), (K.I_XB2, K.I_YB2), "1"),
+    ((K.I_X2, K.I_Y2), (K.I_XB3, K.I_YB3), (K.I_XB4, K.I_YB4), "2"),
+)
+
+
 def _par(p: np.ndarray) -> dict[str, float]:
     return dict(zip(K.PARAM_NAMES, p.tolist()))
 
@@ -76,26 +83,8 @@ def generalized_forces(t: float, q: np.ndarray, dq: np.ndarray, p: np.ndarray) -
         Q[i] -= f
         Q[j] += f
     # shaft bending: gear point relative to the chord a xb_first + b xb_second
-    for ig, ib1, ib2, k, c, a, b in [
-        (
-            (K.I_X1, K.I_Y1),
-            (K.I_XB1, K.I_YB1),
-            (K.I_XB2, K.I_YB2),
-            P["ks1"],
-            P["cs1"],
-            P["a1"],
-            P["b1"],
-        ),
-        (
-            (K.I_X2, K.I_Y2),
-            (K.I_XB3, K.I_YB3),
-            (K.I_XB4, K.I_YB4),
-            P["ks2"],
-            P["cs2"],
-            P["a2"],
-            P["b2"],
-        ),
-    ]:
+    for ig, ib1, ib2, n in SHAFTS:
+        k, c, a, b = P["ks" + n], P["cs" + n], P["a" + n], P["b" + n]
         for d in range(2):
             e = q[ig[d]] - a * q[ib1[d]] - b * q[ib2[d]]
             de = dq[ig[d]] - a * dq[ib1[d]] - b * dq[ib2[d]]
@@ -174,10 +163,8 @@ def energy(t: float, s: np.ndarray, p: np.ndarray) -> float:
         0.5 * P["kt1"] * (q[K.I_THD] - q[K.I_TH1]) ** 2
         + 0.5 * P["kt2"] * (q[K.I_TH2] - q[K.I_THL]) ** 2
     )
-    for ig, ib1, ib2, k, a, b in [
-        ((K.I_X1, K.I_Y1), (K.I_XB1, K.I_YB1), (K.I_XB2, K.I_YB2), P["ks1"], P["a1"], P["b1"]),
-        ((K.I_X2, K.I_Y2), (K.I_XB3, K.I_YB3), (K.I_XB4, K.I_YB4), P["ks2"], P["a2"], P["b2"]),
-    ]:
+    for ig, ib1, ib2, n in SHAFTS:
+        k, a, b = P["ks" + n], P["a" + n], P["b" + n]
         for d in range(2):
             U += 0.5 * k * (q[ig[d]] - a * q[ib1[d]] - b * q[ib2[d]]) ** 2
     delta, _, _ = mesh_deflection(t, q, dq, p)
