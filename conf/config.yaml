@@ -4,6 +4,7 @@ defaults:
   - config_schema
   - model: zhou2015
   - solver: rk4
+  - spectrum: hann
   - optional experiment: null
   - _self_
 

@@ -106,19 +106,46 @@ class SolverConfig:
     progress: bool | None = None  # progress bar; null: on when stderr is a terminal
 
 
+class Window(Enum):
+    hann = "hann"  # periodic Hann: leakage falls fast; scalloping loss up to 15 % off-bin
+    boxcar = "boxcar"  # rectangular: exact for on-bin lines, strong leakage otherwise
+    flattop = "flattop"  # amplitude error below 0.1 % anywhere, wide main lobe
+
+
+@dataclass
+class SpectrumConfig:
+    window: Window = MISSING  # taper applied to the kept window before the FFT
+    detrend: bool = MISSING  # remove the mean first (it is stored apart as <name>_mean)
+
+
+@dataclass
+class SweepConfig:
+    axis: str | None = None  # dataset coordinate an experiment sweeps (n1, rho1, gamma0):
+    #   the waterfall's parameter dimension; null: a single run
+
+
 @dataclass
 class Config:
     model: ModelConfig = field(default_factory=ModelConfig)
     solver: SolverConfig = field(default_factory=SolverConfig)
+    spectrum: SpectrumConfig = field(default_factory=SpectrumConfig)
+    sweep: SweepConfig = field(default_factory=SweepConfig)
     output: str | None = None  # NetCDF path; null: run.nc in Hydra's job directory
 
 
+def _times(factor: Any, value: Any) -> float:
+    """``${times:10,${model.gear1.rho}}``: a value tied to another by a constant factor."""
+    return float(factor) * float(value)
+
+
 def register() -> None:
-    """Register the schema in Hydra's ConfigStore (idempotent)."""
+    """Register the schema in Hydra's ConfigStore and the ``times`` resolver (idempotent)."""
     cs = ConfigStore.instance()
     cs.store(name="config_schema", node=Config)
     cs.store(group="model", name="model_schema", node=ModelConfig)
     cs.store(group="solver", name="solver_schema", node=SolverConfig)
+    cs.store(group="spectrum", name="spectrum_schema", node=SpectrumConfig)
+    OmegaConf.register_new_resolver("times", _times, replace=True)
 
 
 register()

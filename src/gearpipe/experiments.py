@@ -1,0 +1,137 @@
+"""The paper's runs as Hydra experiments (``conf/experiment/*.yaml``), expanded into points.
+
+A sweep is written once, under ``hydra.sweeper.params`` of its experiment file. ``python -m
+gearpipe.simulate -m experiment=NAME`` runs it through Hydra's basic sweeper; :func:`points`
+expands the very same jobs (same parser, same Cartesian product, same order) for the
+Snakefile. A point is named by its index in that order (``"000"``, ``"001"``, ...); its
+parameter values travel in the data as coordinates, never in the file name.
+"""
+
+from __future__ import annotations
+
+import copy
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import cache
+from typing import Any
+
+from omegaconf import DictConfig, OmegaConf
+
+from .config import CONF_DIR, job_config, load, to_yaml
+
+
+@dataclass(frozen=True)
+class Point:
+    """One job of an experiment: its id and the Hydra overrides that compose its config.
+
+    ``swept`` are the overrides that differ between the points of the experiment (the
+    product of its sweeps); ``overrides`` is the whole job line, as Hydra's sweeper has it.
+    """
+
+    experiment: str
+    id: str
+    overrides: tuple[str, ...]
+    swept: tuple[str, ...] = ()
+
+
+def names() -> list[str]:
+    """Experiment names: the files of ``conf/experiment/``, sorted."""
+    return sorted(p.stem for p in (CONF_DIR / "experiment").glob("*.yaml"))
+
+
+@cache
+def _hydra_section(experiment: str) -> tuple[dict[str, str], str | None]:
+    """(``hydra.sweeper.params``, ``sweep.axis``) of one experiment file."""
+    from hydra import compose, initialize_config_dir
+
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3", job_name="gearpipe"):
+        cfg = compose("config", overrides=[f"experiment={experiment}"], return_hydra_config=True)
+    node = cfg.hydra.sweeper.params
+    params = {} if node is None else OmegaConf.to_container(node)
+    assert isinstance(params, dict)
+    return {str(k): str(v) for k, v in params.items()}, cfg.sweep.axis
+
+
+def sweep_axis(experiment: str) -> str | None:
+    """The coordinate an experiment sweeps (``sweep.axis``), ``None`` for a single run."""
+    return _hydra_section(experiment)[1]
+
+
+def points(experiment: str, overrides: Sequence[str] = ()) -> list[Point]:
+    """The jobs of ``python -m gearpipe.simulate -m experiment=NAME *overrides``.
+
+    ``overrides`` are command-line overrides; one that sweeps a key of the file replaces the
+    file's values for it (``model.n1=200,600`` runs two speeds), as it does in Hydra.
+    """
+    from hydra._internal.core_plugins.basic_sweeper import BasicSweeper
+    from hydra.core.override_parser.overrides_parser import OverridesParser
+
+    if experiment not in names():
+        raise ValueError(f"experiment={experiment!r}: no file conf/experiment/{experiment}.yaml")
+    params, _ = _hydra_section(experiment)
+    lines = [f"{k}={v}" for k, v in params.items()]
+    lines += [f"experiment={experiment}", *overrides]
+    parsed = OverridesParser.create().parse_overrides(lines)
+    swept_keys = {o.get_key_element() for o in parsed if o.is_sweep_override()}
+    (batch,) = BasicSweeper.split_arguments(parsed, max_batch_size=None)
+    width = max(3, len(str(len(batch) - 1)))
+    return [
+        Point(experiment, f"{i:0{width}d}", tuple(job),
+              tuple(o for o in job if o.split("=", 1)[0] in swept_keys))  # fmt: skip
+        for i, job in enumerate(batch)
+    ]
+
+
+def point(experiment: str, point_id: str, overrides: Sequence[str] = ()) -> Point:
+    """The point of ``experiment`` named ``point_id``."""
+    for p in points(experiment, overrides):
+        if p.id == point_id:
+            return p
+    raise KeyError(f"experiment {experiment!r} has no point {point_id!r}")
+
+
+@cache
+def _composed(fixed: tuple[str, ...]) -> DictConfig:
+    return load(fixed)
+
+
+def compose_point(p: Point) -> DictConfig:
+    """The composed configuration of a point, as ``load(p.overrides)`` gives it.
+
+    The experiment's fixed part is composed once and each swept ``key=value`` is applied to
+    a copy, as Hydra applies a value override (typed by its parser, checked by the schema):
+    about 100 times faster than a compose per point, so a Snakefile with a hundred points
+    parses in a second. Group overrides (``solver=dop853``) are never swept this way: they
+    go through a full compose. ``tests/test_experiments.py`` checks both routes agree.
+    """
+    from hydra.core.override_parser.overrides_parser import OverridesParser
+
+    swept = OverridesParser.create().parse_overrides(list(p.swept))
+    if any(o.package is not None or "/" in o.key_or_group or o.key_or_group in _GROUPS
+           for o in swept):  # fmt: skip
+        return load(p.overrides)
+    fixed = tuple(o for o in p.overrides if o not in p.swept)
+    cfg = copy.deepcopy(_composed(fixed))
+    for o in swept:
+        OmegaConf.update(cfg, o.key_or_group, o.value(), merge=True)
+    return cfg
+
+
+_GROUPS = ("model", "solver", "spectrum", "experiment")
+
+
+def config(p: Point) -> dict[str, Any]:
+    """The resolved job configuration (model and solver) of a point, as plain types."""
+    return job_config(compose_point(p))
+
+
+def config_yaml(p: Point) -> str:
+    """:func:`config` as YAML text (what a Snakemake rule keeps in its ``params``)."""
+    return to_yaml(config(p))
+
+
+def spectrum_settings(overrides: Sequence[str] = ()) -> dict[str, Any]:
+    """The resolved ``spectrum`` section (window, detrend)."""
+    cfg = OmegaConf.to_container(load(overrides).spectrum, resolve=True, enum_to_str=True)
+    assert isinstance(cfg, dict)
+    return cfg

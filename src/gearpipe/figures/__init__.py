@@ -1,0 +1,99 @@
+"""The paper's figures, one module each, and the registry the Snakefile reads.
+
+Every figure module has ``draw(inputs: Inputs) -> matplotlib.figure.Figure``; it reads only
+the NetCDF files (or the resolved model) it is given, never the kernel.
+``FIGURES`` says, per output name ``figNN_<name>``, which module draws it, which
+experiments' runs and spectra and which sweeps' waterfalls it reads, and the paper's caption.
+"""
+
+from __future__ import annotations
+
+import importlib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+
+@dataclass(frozen=True)
+class Inputs:
+    """What a figure reads: paths by experiment (runs, spectra) or sweep (waterfalls)."""
+
+    runs: dict[str, Path] = field(default_factory=dict)  # experiment -> run NetCDF
+    spectra: dict[str, Path] = field(default_factory=dict)  # experiment -> spectrum NetCDF
+    waterfalls: dict[str, Path] = field(default_factory=dict)  # sweep -> waterfall NetCDF
+    model: dict[str, Any] = field(default_factory=dict)  # resolved base model (conf/model)
+
+
+@dataclass(frozen=True)
+class FigureSpec:
+    name: str  # output stem, figNN_<name>
+    module: str  # module of gearpipe.figures holding draw()
+    caption: str  # the paper's caption (with our note where it differs)
+    runs: tuple[str, ...] = ()  # experiments whose run and spectrum it reads
+    waterfalls: tuple[str, ...] = ()  # sweeps whose waterfall it reads
+    model: bool = False  # reads the resolved base model
+
+    @property
+    def number(self) -> int:
+        return int(self.name[3:5])
+
+
+_BASE = "n1 = 500 r/min, rho1 = 2.0e-6 m, rho2 = 2.0e-5 m"
+FIGURES: tuple[FigureSpec, ...] = (
+    FigureSpec("fig01_physical_model", "fig01_physical_model",
+               "Physical model of spur gear rotor bearing system.", model=True),
+    FigureSpec("fig02_dynamic_model", "fig02_dynamic_model",
+               "Dynamic model of spur gear rotor bearing system.", model=True),
+    FigureSpec("fig03_rolling_bearing", "fig03_rolling_bearing",
+               "Rolling bearing model.", model=True),
+    FigureSpec("fig04_lateral_base", "fig04_lateral_base",
+               f"Lateral waveform and frequency spectrum at {_BASE}.", runs=("fig04",)),
+    FigureSpec("fig05_torsional_base", "fig05_torsional_base",
+               f"Torsional waveform and frequency spectrum at {_BASE}.", runs=("fig04",)),
+    FigureSpec("fig06_lateral_700rpm", "fig06_lateral_700rpm",
+               "Lateral waveform and frequency spectrum at n1 = 700 r/min, "
+               "rho1 = 2.0e-6 m, rho2 = 2.0e-5 m.", runs=("fig06",)),
+    FigureSpec("fig07_torsional_700rpm", "fig07_torsional_700rpm",
+               "Torsional waveform and frequency spectrum at n1 = 700 r/min, "
+               "rho1 = 2.0e-6 m, rho2 = 2.0e-5 m.", runs=("fig06",)),
+    FigureSpec("fig08_speed_spectra", "fig08_speed_spectra",
+               "3D frequency spectrum of the gears in lateral and torsional directions "
+               "(versus rotational speed).", waterfalls=("speed",)),
+    FigureSpec("fig08_speed_spectra_map", "fig08_speed_spectra_map",
+               "Figure 8 as colour maps: amplitude (log scale) over frequency and speed.",
+               waterfalls=("speed",)),
+    FigureSpec("fig09_lateral_eccentricity", "fig09_lateral_eccentricity",
+               "Waveform and spectrum diagram at n1 = 500 r/min, rho1 = 4.0e-6 m, "
+               "rho2 = 4.0e-5 m.", runs=("fig09",)),
+    FigureSpec("fig10_torsional_eccentricity", "fig10_torsional_eccentricity",
+               "Torsional waveform and spectrum diagram at n1 = 500 r/min, rho1 = 4.0e-6 m, "
+               "rho2 = 4.0e-5 m.", runs=("fig09",)),
+    FigureSpec("fig11_eccentricity_spectra", "fig11_eccentricity_spectra",
+               "3D frequency spectrum of the gears in lateral and torsional directions "
+               "(versus eccentricity).", waterfalls=("eccentricity",)),
+    FigureSpec("fig11_eccentricity_spectra_map", "fig11_eccentricity_spectra_map",
+               "Figure 11 as colour maps: amplitude (log scale) over frequency and "
+               "eccentricity.", waterfalls=("eccentricity",)),
+    FigureSpec("fig12_clearance_spectra", "fig12_clearance_spectra",
+               "3D frequency spectrum of the gears in lateral and torsional directions "
+               "(versus bearing clearance).", waterfalls=("clearance",)),
+    FigureSpec("fig12_clearance_spectra_map", "fig12_clearance_spectra_map",
+               "Figure 12 as colour maps: amplitude (log scale) over frequency and "
+               "clearance.", waterfalls=("clearance",)),
+)  # fmt: skip
+
+BY_NAME = {f.name: f for f in FIGURES}
+
+
+def draw(name: str, inputs: Inputs) -> Any:
+    """The matplotlib Figure ``name`` (a key of :data:`BY_NAME`) drawn from ``inputs``."""
+    spec = BY_NAME[name]
+    module = importlib.import_module(f"{__name__}.{spec.module}")
+    return module.draw(inputs)
+
+
+def render(name: str, inputs: Inputs, outputs: list[str | Path]) -> None:
+    """Draw figure ``name`` and save it to every path of ``outputs`` (.png at 200 dpi, .pdf)."""
+    from .style import save
+
+    save(draw(name, inputs), outputs)
