@@ -6,7 +6,7 @@ VENV   ?= .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: env figures test bench clean-results
+.PHONY: env figures gallery test bench clean-results
 
 env: $(STAMP)
 
@@ -16,18 +16,24 @@ $(STAMP): environment.lock pyproject.toml
 	$(PY) -m pip install --quiet --no-deps -e .
 	touch $@
 
-# The main job. Until the pipeline lands it is the base-case simulation.
+# The main job: every figure, table and the validation report (Snakefile).
+JOBS ?= 2
 figures: $(STAMP)
-	$(PY) -m gearpipe.simulate output=results/runs/base/base.nc
+	$(VENV)/bin/snakemake -j$(JOBS) figures
+
+gallery: $(STAMP)
+	$(VENV)/bin/snakemake -j$(JOBS) gallery
 
 test: $(STAMP)
 	$(PY) -m pip check
-	$(VENV)/bin/ruff check src tests benchmarks
+	$(VENV)/bin/ruff check src tests benchmarks workflow/scripts
 	$(PY) -m pytest
+	$(VENV)/bin/snakemake -n figures --quiet rules
 
 bench: $(STAMP)
 	$(PY) benchmarks/convergence.py
 	$(PY) benchmarks/bench_simulate.py
 
 clean-results:
-	rm -rf results/runs results/hydra
+	rm -rf results/runs results/spectra results/waterfall results/figures results/tables \
+		results/logs results/benchmarks results/report.* results/hydra results/.numba_cache

@@ -134,8 +134,9 @@ class Config:
 
 
 def _times(factor: Any, value: Any) -> float:
-    """``${times:10,${model.gear1.rho}}``: a value tied to another by a constant factor."""
-    return float(factor) * float(value)
+    """``${times:10,${model.gear1.rho}}``: a value tied to another by a constant factor
+    (rounded to 15 significant digits, so 10 x 2e-6 reads 2e-05, not 1.9999999999999998e-05)."""
+    return float(f"{float(factor) * float(value):.15g}")
 
 
 def register() -> None:

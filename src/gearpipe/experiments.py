@@ -76,8 +76,12 @@ def points(experiment: str, overrides: Sequence[str] = ()) -> list[Point]:
     (batch,) = BasicSweeper.split_arguments(parsed, max_batch_size=None)
     width = max(3, len(str(len(batch) - 1)))
     return [
-        Point(experiment, f"{i:0{width}d}", tuple(job),
-              tuple(o for o in job if o.split("=", 1)[0] in swept_keys))  # fmt: skip
+        Point(
+            experiment,
+            f"{i:0{width}d}",
+            tuple(job),
+            tuple(o for o in job if o.split("=", 1)[0] in swept_keys),
+        )
         for i, job in enumerate(batch)
     ]
 
@@ -108,7 +112,7 @@ def compose_point(p: Point) -> DictConfig:
 
     swept = OverridesParser.create().parse_overrides(list(p.swept))
     if any(o.package is not None or "/" in o.key_or_group or o.key_or_group in _GROUPS
-           for o in swept):  # fmt: skip
+           for o in swept):
         return load(p.overrides)
     fixed = tuple(o for o in p.overrides if o not in p.swept)
     cfg = copy.deepcopy(_composed(fixed))

@@ -88,11 +88,11 @@ def spectrum(run: xr.Dataset, settings: Mapping[str, Any]) -> xr.Dataset:
         data[name] = ("frequency", amp, {
             "units": units,
             "long_name": "one-sided amplitude spectrum of the " + run[name].attrs["long_name"],
-        })  # fmt: skip
+        })
         data[f"{name}_mean"] = ((), float(run[name].mean()), {
             "units": units,
             "long_name": "mean over the kept window of the " + run[name].attrs["long_name"],
-        })  # fmt: skip
+        })
     coords: dict[str, Any] = {
         "frequency": ("frequency", freqs, {"units": "Hz", "long_name": "frequency"}),
     }
@@ -113,7 +113,7 @@ def spectrum(run: xr.Dataset, settings: Mapping[str, Any]) -> xr.Dataset:
         "n_samples": n,
         "t_start_s": float(t[0]),
         "t_stop_s": round(float(t[0] + n * dt), 12),
-    })  # fmt: skip
+    })
     return xr.Dataset(data, coords=coords, attrs=attrs)
 
 
@@ -151,10 +151,10 @@ def waterfall(spectra: Sequence[xr.Dataset], axis: str) -> xr.Dataset:
         stacked.append(s.assign(extra).expand_dims({axis: [v]}))
     # scalar coordinates the runs do not share (other than the axis) become variables
     out = xr.concat(stacked, dim=axis, data_vars="all", coords="different",
-                    compat="equals", join="exact", combine_attrs="drop_conflicts")  # fmt: skip
+                    compat="equals", join="exact", combine_attrs="drop_conflicts")
     out = out.sortby(axis)
     out[axis].attrs = {"units": ref.get("units", "1"),
-                       "long_name": _AXIS_LONG.get(axis, ref.get("long_name", axis))}  # fmt: skip
+                       "long_name": _AXIS_LONG.get(axis, ref.get("long_name", axis))}
     for f in FREQUENCY_NAMES:
         out[f].attrs = {"units": "Hz", "long_name": f"derived frequency {f} of each run"}
         out.attrs.pop(f"{f}_Hz", None)
@@ -162,8 +162,8 @@ def waterfall(spectra: Sequence[xr.Dataset], axis: str) -> xr.Dataset:
         z1 = np.array([_z(s, "gear1") for s in spectra])
         z2 = np.array([_z(s, "gear2") for s in spectra])
         ratio = float(z1[0] / z2[0])
-        out = out.assign_coords(n2=(axis, out[axis].values * ratio,
-                                    {"units": "r/min", "long_name": "driven speed n1 z1/z2"}))  # fmt: skip
+        n2_attrs = {"units": "r/min", "long_name": "driven speed n1 z1/z2"}
+        out = out.assign_coords(n2=(axis, out[axis].values * ratio, n2_attrs))
     for k in ("config", "derived"):
         out.attrs.pop(k, None)
     out.attrs["history"] = f"{_dt.datetime.now(_dt.UTC).isoformat(timespec='seconds')}: " \

@@ -80,7 +80,7 @@ FIGURES: tuple[FigureSpec, ...] = (
     FigureSpec("fig12_clearance_spectra_map", "fig12_clearance_spectra_map",
                "Figure 12 as colour maps: amplitude (log scale) over frequency and "
                "clearance.", waterfalls=("clearance",)),
-)  # fmt: skip
+)
 
 BY_NAME = {f.name: f for f in FIGURES}
 

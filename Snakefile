@@ -1,0 +1,29 @@
+# gearpipe: every figure and table of Zhou et al. (2015) from one command.
+#
+#   snakemake -j2 figures          # runs -> spectra -> waterfalls -> figures, tables, report
+#   snakemake -j2 gallery          # also refresh the small previews in docs/gallery/
+#   snakemake --profile profiles/slurm figures     # the same on a SLURM cluster
+#
+# The runs are the Hydra experiments of conf/experiment/ (a sweep is written once, in its
+# file); conf/pipeline/tiny.yaml (--configfile) shortens every run for a smoke test.
+from snakemake.utils import min_version
+
+min_version("9.0")
+
+
+include: "workflow/rules/common.smk"
+
+
+rule figures:
+    """Every figure (PNG and PDF), Table 1 and the validation report."""
+    input:
+        FIGURE_FILES,
+        TABLE_FILES,
+        REPORT_FILES,
+    default_target: True
+
+
+include: "workflow/rules/simulate.smk"
+include: "workflow/rules/spectra.smk"
+include: "workflow/rules/figures.smk"
+include: "workflow/rules/report.smk"

@@ -1,0 +1,109 @@
+"""Every experiment file composes, its sweep has the size the paper needs, and the Snakefile's
+expansion (gearpipe.experiments) is the job list Hydra's multirun runs."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from gearpipe import experiments as E
+from gearpipe import spectra
+from gearpipe.config import job_config, load
+from gearpipe.params import lookup
+
+SHORT = ["solver.t_end=0.02", "solver.t_keep=0.01"]
+
+
+def test_the_paper_experiments_exist() -> None:
+    assert {"fig04", "fig06", "fig09", "speed", "eccentricity", "clearance"} <= set(E.names())
+
+
+@pytest.mark.parametrize("name", E.names())
+def test_every_experiment_composes(name: str) -> None:
+    ps = E.points(name)
+    axis = E.sweep_axis(name)
+    configs = [E.config(p) for p in ps]
+    assert all(c["model"]["n1"] > 0 for c in configs)
+    if axis is None:
+        assert len(ps) == 1
+        return
+    assert axis in spectra.AXES
+    values = [[lookup(c["model"], path) for path in _paths(axis)] for c in configs]
+    assert len({v[0] for v in values}) == len(ps), "every point has its own value"
+    assert all(len(set(v)) == 1 for v in values), "tied parameters move together"
+
+
+def _paths(axis: str) -> list[str]:
+    from gearpipe.dataset import SCALAR_COORDS
+
+    path = {name: p for name, p, *_ in SCALAR_COORDS}
+    return [path[m] for m in spectra.AXES[axis]]
+
+
+def test_single_runs_are_the_papers_cases() -> None:
+    base = E.config(E.points("fig04")[0])["model"]
+    assert base == job_config(load())["model"]  # Figures 4-5: Table 1 itself
+    assert E.config(E.points("fig06")[0])["model"]["n1"] == 700.0
+    m9 = E.config(E.points("fig09")[0])["model"]
+    assert (m9["gear1"]["rho"], m9["gear2"]["rho"]) == (4e-6, 4e-5)
+
+
+def test_speed_sweep() -> None:
+    n1 = [E.config(p)["model"]["n1"] for p in E.points("speed")]
+    assert len(n1) >= 33 and n1[0] == 200.0 and n1[-1] == 1000.0
+    assert np.all(np.diff(n1) > 0)
+
+
+def test_eccentricity_sweep_ties_rho2_to_rho1() -> None:
+    models = [E.config(p)["model"] for p in E.points("eccentricity")]
+    rho1 = [m["gear1"]["rho"] for m in models]
+    assert len(rho1) >= 11 and rho1[0] == 1e-6 and rho1[-1] == 6e-6
+    for m in models:
+        assert m["gear2"]["rho"] == pytest.approx(10 * m["gear1"]["rho"], rel=1e-14)
+
+
+def test_clearance_sweep_moves_both_bearing_sets() -> None:
+    models = [E.config(p)["model"] for p in E.points("clearance")]
+    g = [m["bearing1"]["gamma0"] for m in models]
+    assert len(g) >= 31 and g[0] == 0.0 and g[-1] == pytest.approx(15e-6, rel=1e-14)
+    assert all(m["bearing2"]["gamma0"] == m["bearing1"]["gamma0"] for m in models)
+
+
+def test_command_line_sweep_replaces_the_files_values() -> None:
+    ps = E.points("speed", ["model.n1=200,600", *SHORT])
+    assert [E.config(p)["model"]["n1"] for p in ps] == [200.0, 600.0]
+    assert all(E.config(p)["solver"]["t_end"] == 0.02 for p in ps)
+
+
+@pytest.mark.parametrize("name", ["eccentricity", "clearance"])
+def test_fast_route_equals_a_full_compose(name: str) -> None:
+    for p in E.points(name, SHORT):
+        assert E.config(p) == job_config(load(p.overrides)), p
+
+
+def test_hydra_multirun_runs_the_same_points(tmp_path: Path) -> None:
+    """``python -m gearpipe.simulate -m experiment=eccentricity`` runs exactly the jobs that
+    the Snakefile expands, in the same order, with the same configurations."""
+    cmd = [sys.executable, "-m", "gearpipe.simulate", "-m", "experiment=eccentricity", *SHORT]
+    r = subprocess.run(cmd, cwd=tmp_path, capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    (sweep_dir,) = (tmp_path / "results" / "hydra" / "multirun").iterdir()
+    ps = E.points("eccentricity", SHORT)
+    jobs = sorted((d for d in sweep_dir.iterdir() if d.is_dir()), key=lambda d: int(d.name))
+    assert len(jobs) == len(ps)
+    for job, p in zip(jobs, ps):
+        overrides = yaml.safe_load((job / ".hydra" / "overrides.yaml").read_text())
+        assert tuple(overrides) == p.overrides
+        resolved = yaml.safe_load((job / ".hydra" / "config.yaml").read_text())
+        assert resolved["model"]["gear1"]["rho"] == E.config(p)["model"]["gear1"]["rho"]
+        assert (job / "run.nc").stat().st_size > 0
+
+
+def test_unknown_experiment_is_named() -> None:
+    with pytest.raises(ValueError, match="experiment='fig99'"):
+        E.points("fig99")

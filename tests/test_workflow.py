@@ -1,0 +1,116 @@
+"""The Snakemake workflow: the DAG plans every output, the SLURM profile plans it too, and a
+tiny configuration runs end to end, produces every figure and table, and is then up to date."""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import xarray as xr
+
+from gearpipe import __version__
+from gearpipe import experiments as E
+from gearpipe.figures import FIGURES
+
+ROOT = Path(__file__).resolve().parents[1]
+TINY = ROOT / "conf" / "pipeline" / "tiny.yaml"
+
+
+def snakemake(*args: str, cwd: Path, timeout: float = 900) -> subprocess.CompletedProcess[str]:
+    env = dict(os.environ)
+    env.pop("NUMBA_CACHE_DIR", None)
+    cmd = [sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile"),
+           "--directory", str(cwd), *args]
+    return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, env=env, timeout=timeout)
+
+
+def job_counts(out: str) -> dict[str, int]:
+    """The 'Job stats' table of a dry run: rule -> number of jobs."""
+    counts: dict[str, int] = {}
+    m = re.search(r"Job stats:\n(.*?)\n\n", out, re.S)
+    if m is None:
+        return counts
+    for line in m.group(1).splitlines()[2:]:
+        parts = line.split()
+        if len(parts) == 2 and parts[1].isdigit() and parts[0] != "total":
+            counts[parts[0]] = int(parts[1])
+    return counts
+
+
+def test_dry_run_plans_every_output(tmp_path: Path) -> None:
+    r = snakemake("-n", "figures", cwd=tmp_path)
+    assert r.returncode == 0, r.stdout + r.stderr
+    counts = job_counts(r.stdout)
+    n_points = sum(len(E.points(e)) for e in E.names())
+    n_sweeps = sum(1 for e in E.names() if E.sweep_axis(e))
+    assert counts["warm_numba"] == 1
+    assert counts["simulate"] == counts["spectrum"] == n_points
+    assert n_points >= 3 + 33 + 11 + 31
+    assert counts["waterfall"] == n_sweeps
+    assert counts["figure"] == len(FIGURES)
+    assert counts["table1"] == 1 and counts["report"] == 1
+
+
+def test_slurm_profile_plans_the_dag(tmp_path: Path) -> None:
+    r = snakemake("--profile", str(ROOT / "profiles" / "slurm"), "-n", "figures", cwd=tmp_path)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert job_counts(r.stdout)["figure"] == len(FIGURES)
+
+
+@pytest.mark.workflow
+@pytest.mark.slow
+def test_tiny_pipeline_end_to_end(tmp_path: Path) -> None:
+    r = snakemake("-j2", "figures", "--configfile", str(TINY), cwd=tmp_path)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    res = tmp_path / "results"
+    for spec in FIGURES:
+        for ext in ("png", "pdf"):
+            f = res / "figures" / f"{spec.name}.{ext}"
+            assert f.stat().st_size > 5000, f
+    assert (res / "tables" / "table1.md").read_text().count("|") > 50
+    assert (res / "tables" / "table1.csv").read_text().startswith("parameter,")
+    assert (res / "report.md").stat().st_size > 0 and (res / "report.html").stat().st_size > 0
+    ncs = sorted(res.glob("runs/*/*.nc")) + sorted(res.glob("spectra/*/*.nc"))
+    ncs += sorted(res.glob("waterfall/*.nc"))
+    assert len(ncs) > 20
+    for f in ncs:
+        with xr.open_dataset(f, engine="netcdf4") as ds:
+            assert ds.attrs["gearpipe_version"] == __version__
+            assert "model:" in ds.attrs.get("config", ds.attrs.get("configs", ""))
+    with xr.open_dataset(res / "waterfall" / "speed.nc", engine="netcdf4") as w:
+        assert list(w.n1.values) == [300.0, 600.0, 900.0] and w.n1.attrs["units"] == "r/min"
+    assert (res / "benchmarks" / "simulate" / "fig04" / "000.tsv").exists()
+    assert (res / "logs" / "simulate" / "fig04" / "000.log").read_text().strip()
+
+    # right after a full run nothing is left to do
+    r = snakemake("-n", "figures", "--configfile", str(TINY), cwd=tmp_path)
+    assert r.returncode == 0 and "Nothing to be done" in r.stdout, r.stdout
+
+    # one changed value reruns only what depends on it: one clearance point
+    changed = tmp_path / "changed.yaml"
+    changed.write_text(TINY.read_text().replace("1.5e-5]", "1.4e-5]"))
+    r = snakemake("-n", "figures", "--configfile", str(changed), cwd=tmp_path)
+    assert r.returncode == 0, r.stdout + r.stderr
+    counts = job_counts(r.stdout)
+    clearance_figs = sum(1 for f in FIGURES if "clearance" in f.waterfalls)
+    assert counts == {"simulate": 1, "spectrum": 1, "waterfall": 1, "figure": clearance_figs,
+                      "report": 1, "figures": 1}, counts
+
+
+@pytest.mark.workflow
+def test_failed_job_leaves_no_output(tmp_path: Path) -> None:
+    """A diverging run (rho2 = 1 mm) fails its job and leaves no NetCDF behind."""
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("overrides: [solver.t_end=0.04, solver.t_keep=0.02, model.gear2.rho=1e-3]\n")
+    r = snakemake("-j1", "results/runs/fig04/000.nc", "--configfile", str(bad), cwd=tmp_path)
+    assert r.returncode != 0
+    assert not (tmp_path / "results" / "runs" / "fig04" / "000.nc").exists()
+    assert not list((tmp_path / "results" / "runs").glob("**/*.nc*"))
+    log = (tmp_path / "results" / "logs" / "simulate" / "fig04" / "000.log").read_text()
+    assert "diverged" in log or "t =" in log, log
+    shutil.rmtree(tmp_path / "results", ignore_errors=True)

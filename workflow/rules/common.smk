@@ -1,0 +1,96 @@
+# Helpers shared by the rules: the experiments and their points, paths, configurations.
+# Everything here is cheap: the points of every experiment are expanded with Hydra's own
+# parser (gearpipe.experiments) in about a second.
+import os
+from pathlib import Path
+
+import gearpipe
+import gearpipe.figures
+import gearpipe.kernel
+from gearpipe import experiments
+from gearpipe.config import CONF_DIR
+
+# Snakemake config (--config / --configfile, e.g. conf/pipeline/tiny.yaml):
+#   overrides: Hydra overrides applied to every run (e.g. [solver.t_end=0.3])
+#   sweeps:    per experiment, overrides that replace a sweep's values
+#              (e.g. {speed: [model.n1=200,600]}), exactly as on Hydra's command line
+OVERRIDES = [str(o) for o in config.get("overrides", [])]
+SWEEP_OVERRIDES = {str(k): [str(o) for o in v] for k, v in config.get("sweeps", {}).items()}
+
+# one numba cache for every job, warmed once before the fan-out (rule warm_numba)
+NUMBA_CACHE = Path("results/.numba_cache").resolve()
+os.environ.setdefault("NUMBA_CACHE_DIR", str(NUMBA_CACHE))
+KERNEL_SOURCE = gearpipe.kernel.__file__
+PACKAGE_DIR = Path(gearpipe.__file__).parent
+VERSION = gearpipe.__version__
+
+
+def overrides_for(experiment):
+    return OVERRIDES + SWEEP_OVERRIDES.get(experiment, [])
+
+
+EXPERIMENTS = experiments.names()
+POINTS = {e: {p.id: p for p in experiments.points(e, overrides_for(e))} for e in EXPERIMENTS}
+SWEEPS = [e for e in EXPERIMENTS if experiments.sweep_axis(e)]
+SINGLE = [e for e in EXPERIMENTS if not experiments.sweep_axis(e)]
+SPECTRUM_SETTINGS = experiments.spectrum_settings(OVERRIDES)
+FIGURES = {f.name: f for f in gearpipe.figures.FIGURES}
+
+
+wildcard_constraints:
+    experiment="|".join(EXPERIMENTS),
+    sweep="|".join(SWEEPS) or "(?!)",
+    point=r"\d\d\d+",
+    figure="|".join(FIGURES),
+
+
+def run_path(experiment, point):
+    return f"results/runs/{experiment}/{point}.nc"
+
+
+def spectrum_path(experiment, point):
+    return f"results/spectra/{experiment}/{point}.nc"
+
+
+def single_run(experiment):
+    """The run of a single-run experiment (its only point)."""
+    (point,) = POINTS[experiment]
+    return run_path(experiment, point)
+
+
+def single_spectrum(experiment):
+    (point,) = POINTS[experiment]
+    return spectrum_path(experiment, point)
+
+
+def waterfall_path(sweep):
+    return f"results/waterfall/{sweep}.nc"
+
+
+def point_config(wildcards):
+    """Resolved configuration (YAML) of one run: a change in conf/ reruns what it changes."""
+    return experiments.config_yaml(POINTS[wildcards.experiment][wildcards.point])
+
+
+def base_model():
+    """The resolved base model (conf/model + overrides), for the schematics and Table 1."""
+    return experiments.config(experiments.points("fig04", OVERRIDES)[0])["model"]
+
+
+def figure_inputs(wildcards):
+    """Named inputs of one figure: run_<exp>, spectrum_<exp>, waterfall_<sweep>, code."""
+    spec = FIGURES[wildcards.figure]
+    named = {}
+    for e in spec.runs:
+        named[f"run_{e}"] = single_run(e)
+        named[f"spectrum_{e}"] = single_spectrum(e)
+    for s in spec.waterfalls:
+        named[f"waterfall_{s}"] = waterfall_path(s)
+    named["code"] = sorted(str(p) for p in (PACKAGE_DIR / "figures").glob("*.py"))
+    return named
+
+
+FIGURE_FILES = [f"results/figures/{name}.{ext}" for name in FIGURES for ext in ("png", "pdf")]
+TABLE_FILES = ["results/tables/table1.md", "results/tables/table1.csv"]
+REPORT_FILES = ["results/report.md", "results/report.html"]
+GALLERY_FILES = [f"docs/gallery/{name}.png" for name in FIGURES] + ["docs/gallery/README.md"]

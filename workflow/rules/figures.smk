@@ -1,0 +1,48 @@
+# The paper's figures, Table 1, and the small previews of docs/gallery/.
+
+
+rule figure:
+    """One figure of gearpipe.figures.FIGURES as PNG (200 dpi) and PDF."""
+    input:
+        unpack(figure_inputs),
+    output:
+        png="results/figures/{figure}.png",
+        pdf="results/figures/{figure}.pdf",
+    params:
+        model=lambda w: base_model() if FIGURES[w.figure].model else {},
+        version=VERSION,
+    log:
+        "results/logs/figures/{figure}.log",
+    script:
+        "../scripts/figure.py"
+
+
+rule table1:
+    """Table 1 (the parameters of the base model) as Markdown and CSV."""
+    input:
+        code=str(PACKAGE_DIR / "table1.py"),
+    output:
+        md="results/tables/table1.md",
+        csv="results/tables/table1.csv",
+    params:
+        model=lambda w: base_model(),
+        version=VERSION,
+    log:
+        "results/logs/table1.log",
+    script:
+        "../scripts/table1.py"
+
+
+rule gallery:
+    """Previews (under 200 kB each) of every figure beside the paper's caption."""
+    input:
+        [f"results/figures/{name}.png" for name in FIGURES],
+    output:
+        GALLERY_FILES,
+    params:
+        names=list(FIGURES),
+    log:
+        "results/logs/gallery.log",
+    localrule: True
+    script:
+        "../scripts/gallery.py"

@@ -1,0 +1,31 @@
+# Amplitude spectra of every run, and the waterfalls (3D spectra) of every sweep.
+
+
+rule spectrum:
+    """One-sided amplitude spectra of the 16 coordinates over the run's kept window."""
+    input:
+        "results/runs/{experiment}/{point}.nc",
+    output:
+        "results/spectra/{experiment}/{point}.nc",
+    params:
+        settings=SPECTRUM_SETTINGS,
+        version=VERSION,
+    log:
+        "results/logs/spectrum/{experiment}/{point}.log",
+    script:
+        "../scripts/spectrum.py"
+
+
+rule waterfall:
+    """A sweep's spectra stacked along the swept parameter (a real coordinate with units)."""
+    input:
+        lambda w: [spectrum_path(w.sweep, p) for p in POINTS[w.sweep]],
+    output:
+        "results/waterfall/{sweep}.nc",
+    params:
+        axis=lambda w: experiments.sweep_axis(w.sweep),
+        version=VERSION,
+    log:
+        "results/logs/waterfall/{sweep}.log",
+    script:
+        "../scripts/waterfall.py"

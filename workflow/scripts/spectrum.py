@@ -1,0 +1,5 @@
+"""Rule spectrum: amplitude spectra of one run."""
+from gearpipe import pipeline
+
+pipeline.start_log(snakemake.log[0])  # noqa: F821 - injected by Snakemake
+pipeline.spectrum_file(snakemake.input[0], snakemake.params.settings, snakemake.output[0])  # noqa: F821
