@@ -31,6 +31,20 @@ def test_on_bin_sines_read_their_amplitudes(window: str) -> None:
     assert a[0] < 1e-18  # mean removed
 
 
+@pytest.mark.parametrize("name", ["hann", "boxcar", "flattop"])
+@pytest.mark.parametrize("n", [8, 6000, 6001])
+def test_windows_are_scipys_periodic_windows(name: str, n: int) -> None:
+    import scipy.signal
+
+    np.testing.assert_allclose(spectra.window(name, n),
+                               scipy.signal.get_window(name, n, fftbins=True), atol=1e-15)
+
+
+def test_unknown_window_is_named() -> None:
+    with pytest.raises(ValueError, match="window 'kaiser'"):
+        spectra.window("kaiser", 16)
+
+
 def test_window_correction_is_the_coherent_gain() -> None:
     """Without the 1/sum(w) correction a Hann-windowed line reads half its amplitude."""
     t = np.arange(N) / FS

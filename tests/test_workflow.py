@@ -65,9 +65,13 @@ def test_slurm_profile_plans_the_dag(tmp_path: Path) -> None:
 @pytest.mark.workflow
 @pytest.mark.slow
 def test_tiny_pipeline_end_to_end(tmp_path: Path) -> None:
-    r = snakemake("-j2", "figures", "--configfile", str(TINY), cwd=tmp_path)
+    r = snakemake("-j2", "figures", "gallery", "--configfile", str(TINY), cwd=tmp_path)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     res = tmp_path / "results"
+    gallery = tmp_path / "docs" / "gallery"
+    for spec in FIGURES:
+        assert 5000 < (gallery / f"{spec.name}.png").stat().st_size < 200_000
+        assert spec.caption in (gallery / "README.md").read_text()
     for spec in FIGURES:
         for ext in ("png", "pdf"):
             f = res / "figures" / f"{spec.name}.{ext}"
@@ -85,6 +89,10 @@ def test_tiny_pipeline_end_to_end(tmp_path: Path) -> None:
     with xr.open_dataset(res / "waterfall" / "speed.nc", engine="netcdf4") as w:
         assert list(w.n1.values) == [300.0, 600.0, 900.0] and w.n1.attrs["units"] == "r/min"
     assert (res / "benchmarks" / "simulate" / "fig04" / "000.tsv").exists()
+    # numba compiled once, in warm_numba: no job wrote to the cache after it
+    warm = (res / ".numba_cache" / "warm.txt").stat().st_mtime
+    cached = [f for f in (res / ".numba_cache").rglob("*") if f.suffix in (".nbi", ".nbc")]
+    assert cached and all(f.stat().st_mtime <= warm for f in cached)
     assert (res / "logs" / "simulate" / "fig04" / "000.log").read_text().strip()
 
     # right after a full run nothing is left to do
@@ -93,13 +101,22 @@ def test_tiny_pipeline_end_to_end(tmp_path: Path) -> None:
 
     # one changed value reruns only what depends on it: one clearance point
     changed = tmp_path / "changed.yaml"
-    changed.write_text(TINY.read_text().replace("1.5e-5]", "1.4e-5]"))
+    changed.write_text(TINY.read_text().replace("1.5e-5\"]", "1.4e-5\"]"))
     r = snakemake("-n", "figures", "--configfile", str(changed), cwd=tmp_path)
     assert r.returncode == 0, r.stdout + r.stderr
     counts = job_counts(r.stdout)
     clearance_figs = sum(1 for f in FIGURES if "clearance" in f.waterfalls)
-    assert counts == {"simulate": 1, "spectrum": 1, "waterfall": 1, "figure": clearance_figs,
-                      "report": 1, "figures": 1}, counts
+    expected = {"simulate": 1, "spectrum": 1, "waterfall": 1, "figure": clearance_figs,
+                "report": 1, "figures": 1}
+    assert counts == expected, counts
+
+
+def test_committed_gallery_has_every_figure_under_200_kB() -> None:
+    gallery = ROOT / "docs" / "gallery"
+    index = (gallery / "README.md").read_text()
+    for spec in FIGURES:
+        assert (gallery / f"{spec.name}.png").stat().st_size < 200_000, spec.name
+        assert f"({spec.name}.png)" in index and spec.caption in index
 
 
 @pytest.mark.workflow

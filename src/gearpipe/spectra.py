@@ -18,7 +18,6 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
-import scipy.signal
 import xarray as xr
 
 from . import __version__
@@ -37,9 +36,23 @@ AXES: dict[str, tuple[str, ...]] = {
 _AXIS_LONG = {"gamma0": "radial clearance of both bearing sets"}
 
 
+#: cosine-sum coefficients a_k of w_n = sum_k (-1)^k a_k cos(2 pi k n / N) (scipy's values)
+_COSINE_SUMS = {
+    "boxcar": (1.0,),
+    "hann": (0.5, 0.5),
+    "flattop": (0.21557895, 0.41663158, 0.277263158, 0.083578947, 0.006947368),
+}
+
+
 def window(name: str, n: int) -> np.ndarray:
-    """Periodic (DFT-even) window of ``n`` samples: ``hann``, ``boxcar`` or ``flattop``."""
-    return scipy.signal.get_window(name, n, fftbins=True)
+    """Periodic (DFT-even) window of ``n`` samples: ``hann``, ``boxcar`` or ``flattop``
+    (as ``scipy.signal.get_window(name, n)``, without importing scipy.signal's 0.6 s)."""
+    try:
+        coefficients = _COSINE_SUMS[name]
+    except KeyError:
+        raise ValueError(f"window {name!r}: not one of {sorted(_COSINE_SUMS)}") from None
+    phase = 2.0 * np.pi * np.arange(n) / n
+    return sum((-1) ** k * a * np.cos(k * phase) for k, a in enumerate(coefficients))
 
 
 def amplitude_spectrum(

@@ -13,6 +13,8 @@ rule figure:
         version=VERSION,
     log:
         "results/logs/figures/{figure}.log",
+    benchmark:
+        "results/benchmarks/figures/{figure}.tsv"
     script:
         "../scripts/figure.py"
 

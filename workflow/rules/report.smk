@@ -20,5 +20,7 @@ rule report:
         version=VERSION,
     log:
         "results/logs/report.log",
+    benchmark:
+        "results/benchmarks/report.tsv"
     script:
         "../scripts/report.py"

@@ -12,6 +12,8 @@ rule spectrum:
         version=VERSION,
     log:
         "results/logs/spectrum/{experiment}/{point}.log",
+    benchmark:
+        "results/benchmarks/spectrum/{experiment}/{point}.tsv"
     script:
         "../scripts/spectrum.py"
 
@@ -27,5 +29,7 @@ rule waterfall:
         version=VERSION,
     log:
         "results/logs/waterfall/{sweep}.log",
+    benchmark:
+        "results/benchmarks/waterfall/{sweep}.tsv"
     script:
         "../scripts/waterfall.py"

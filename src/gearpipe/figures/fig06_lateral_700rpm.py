@@ -1,0 +1,19 @@
+"""Figure 6: lateral response at n1 = 700 r/min.
+
+Waveforms over the kept window (t in s) above one-sided amplitude spectra (0-1200 Hz), in m
+from ``inputs.runs["fig06"]`` and ``inputs.spectra["fig06"]``; peaks labelled f1..fm.
+"""
+
+from __future__ import annotations
+
+from matplotlib.figure import Figure
+
+from . import Inputs
+from .waveforms import LATERAL, waveform_spectrum_figure
+
+
+def draw(inputs: Inputs) -> Figure:
+    """x1, y1, xb1, yb1, x2, y2, xb3, yb3 (m): waveforms (a1-h1), spectra (a2-h2)."""
+    return waveform_spectrum_figure(
+        inputs.runs["fig06"], inputs.spectra["fig06"], LATERAL, fmax=1200
+    )

@@ -1,0 +1,149 @@
+"""Peak labels from the derived frequencies: which candidates sit on a real spectral peak.
+
+The candidates are the paper's characteristic frequencies (rotational f1, f2; bearing
+variable-compliance f3, f4; mesh fm) and the multiples and combinations it labels, all
+computed from a run's derived frequencies (never typed numbers). :func:`match` keeps a
+candidate only where the spectrum has a local maximum within a few bins that stands above
+its neighbourhood; :func:`place` stacks the surviving labels so that they do not overlap.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.signal import find_peaks, peak_prominences
+
+#: the derived frequencies of a run, as dataset attributes ``<name>_Hz``
+BASE = ("f1", "f2", "f3", "f4", "fm")
+
+
+def base_frequencies(attrs: Mapping[str, object]) -> dict[str, float]:
+    """The derived frequencies ``f1..fm`` (Hz) from a run's or spectrum's attributes."""
+    return {k: float(attrs[f"{k}_Hz"]) for k in BASE}  # type: ignore[arg-type]
+
+
+def candidates(base: Mapping[str, float]) -> dict[str, float]:
+    """Label -> frequency (Hz) of the components the paper labels, in priority order.
+
+    The fundamentals first, then harmonics (2f2..6f2, 2f3..6f3, 2fm) and combinations
+    (f4 + k f2, fm +- f1, f2, f3); a label reads like ``"f4+2f2"`` (see :func:`tex`).
+    """
+    f1, f2, f3, f4, fm = (base[k] for k in BASE)
+    out = {"f1": f1, "f2": f2, "f3": f3, "f4": f4, "fm": fm}
+    out |= {f"{k}f3": k * f3 for k in range(2, 7)}
+    out |= {f"{k}f2": k * f2 for k in range(2, 7)}
+    out |= {"f4+f2": f4 + f2, "f4+2f2": f4 + 2 * f2, "f4+3f2": f4 + 3 * f2, "f4-f2": f4 - f2}
+    out |= {"2f1": 2 * f1, "2f4": 2 * f4, "2fm": 2 * fm}
+    out |= {"fm-f1": fm - f1, "fm+f1": fm + f1, "fm-f2": fm - f2, "fm+f2": fm + f2}
+    out |= {"fm-f3": fm - f3, "fm+f3": fm + f3}
+    return out
+
+
+def tex(label: str) -> str:
+    """Mathtext of a candidate label: ``"f4+2f2"`` -> ``"$f_4+2f_2$"``, ``"fm"`` -> ``"$f_m$"``."""
+    return "$" + re.sub(r"f([0-9m])", r"f_\1", label) + "$"
+
+
+@dataclass(frozen=True)
+class Peak:
+    """A candidate that matched a spectral peak."""
+
+    label: str  # candidate label, e.g. "f4+f2"
+    target: float  # the candidate's frequency (Hz)
+    frequency: float  # frequency of the matched spectral maximum (Hz)
+    amplitude: float  # amplitude at that maximum (units of the spectrum)
+    index: int  # bin of the maximum
+
+
+def match(
+    freqs: np.ndarray,
+    amps: np.ndarray,
+    targets: Mapping[str, float],
+    *,
+    tol_bins: float = 2.0,
+    min_height: float = 0.03,
+    min_prominence: float = 0.5,
+    window_bins: int = 15,
+    fmax: float | None = None,
+    ref: float | None = None,
+) -> list[Peak]:
+    """The candidates of ``targets`` (label -> Hz) that sit on a real local maximum.
+
+    A candidate matches a local maximum of ``amps`` within ``tol_bins`` bins of its
+    frequency whose height is at least ``min_height`` of the largest amplitude shown
+    (``freqs <= fmax``; or of ``ref`` if given; so it is visible on a linear axis) and
+    whose prominence within +-``window_bins`` bins is at least ``min_prominence`` of its
+    height (it stands above its neighbourhood, not on the skirt of a larger peak). Each
+    spectral peak carries at most one label: the nearest candidate (earlier in ``targets``
+    on a tie). Sorted by frequency.
+    """
+    freqs = np.asarray(freqs, dtype=float)
+    amps = np.asarray(amps, dtype=float)
+    if freqs.size < 3:
+        return []
+    df = float(np.median(np.diff(freqs)))
+    shown = freqs <= (np.inf if fmax is None else fmax)
+    top = float(np.max(amps[shown])) if shown.any() else 0.0
+    top = top if ref is None else ref
+    if top <= 0 or not np.isfinite(top):
+        return []
+    idx, _ = find_peaks(amps)
+    idx = idx[shown[idx]]
+    if idx.size == 0:
+        return []
+    prom = peak_prominences(amps, idx, wlen=2 * window_bins + 1)[0]
+    good = (amps[idx] >= min_height * top) & (prom >= min_prominence * amps[idx])
+    idx = idx[good]
+    best: dict[int, tuple[float, int, str, float]] = {}
+    for order, (label, f) in enumerate(targets.items()):
+        if idx.size == 0 or not np.isfinite(f) or f <= 0 or (fmax is not None and f > fmax):
+            continue
+        near = int(np.argmin(np.abs(freqs[idx] - f)))
+        dist = abs(float(freqs[idx[near]]) - f)
+        if dist > tol_bins * df:
+            continue
+        key = int(idx[near])
+        if key not in best or (dist, order) < best[key][:2]:
+            best[key] = (dist, order, label, f)
+    peaks = [Peak(lab, f, float(freqs[i]), float(amps[i]), i) for i, (_, _, lab, f) in best.items()]
+    return sorted(peaks, key=lambda p: p.frequency)
+
+
+@dataclass(frozen=True)
+class Box:
+    """A label to place: centred at ``x``, bottom at least ``y``, size ``width`` x ``height``."""
+
+    x: float
+    y: float
+    width: float
+    height: float
+
+
+def place(
+    boxes: Sequence[Box], ytop: float, *, order: Sequence[int] | None = None
+) -> list[float | None]:
+    """Bottom of each box after stacking, or None where it would not fit below ``ytop``.
+
+    Boxes are placed one by one (``order``, default as given: put the most important first);
+    each starts at its own ``y`` and is lifted above any already-placed box it overlaps
+    horizontally and vertically. A box whose top would pass ``ytop`` is dropped.
+    """
+    placed: list[tuple[float, float, float, float]] = []  # x0, x1, y0, y1
+    out: list[float | None] = [None] * len(boxes)
+    for i in order if order is not None else range(len(boxes)):
+        b = boxes[i]
+        x0, x1 = b.x - b.width / 2, b.x + b.width / 2
+        y = b.y
+        moved = True
+        while moved:
+            moved = False
+            for px0, px1, py0, py1 in placed:
+                if x0 < px1 and px0 < x1 and y < py1 and py0 < y + b.height:
+                    y, moved = py1, True
+        if y + b.height <= ytop:
+            placed.append((x0, x1, y, y + b.height))
+            out[i] = y
+    return out

@@ -1,0 +1,368 @@
+"""The validation report: every claim of Zhou et al. (2015) beside our number, as Markdown
+and as self-contained HTML (figures embedded as base64 PNG, plain CSS, no external assets).
+
+Entry point for the pipeline: :func:`build`. The Markdown references the figures by paths
+relative to the Markdown file's directory; the HTML embeds them.
+"""
+
+from __future__ import annotations
+
+import base64
+import datetime as _dt
+import html as _html
+import math
+import os
+import re
+import tempfile
+from collections import Counter
+from collections.abc import Mapping
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from . import REFERENCE, __version__
+from . import validation as V
+
+_MARK = {V.AGREE: "agree", V.DISAGREE: "**disagree**", V.NA: "n.a."}
+_STATIC = ("y1", "yb1", "y2", "yb3", "theta1", "theta2")
+
+
+def _write(path: Path, text: str) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as f:
+            f.write(text)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def _cell(s: str) -> str:
+    return str(s).replace("|", "\\|").replace("\n", " ")
+
+
+def _anchor(cid: str) -> str:
+    return "d-" + re.sub(r"[^a-z0-9]+", "-", cid.lower()).strip("-")
+
+
+def _static_equilibrium(w: object) -> np.ndarray | None:
+    """Static equilibrium levels of the signals of _STATIC for each config of a Td sweep."""
+    from . import kernel as K
+    from .equilibrium import static_equilibrium
+    from .params import pack
+
+    configs = str(getattr(w, "attrs", {}).get("configs", ""))
+    if not configs:
+        return None
+    rows = []
+    for doc in configs.split("\n---\n"):
+        model = yaml.safe_load(doc)["model"]
+        q = static_equilibrium(pack(model))
+        rows.append((float(model["Td"]), [q[K.COORDS.index(n)] for n in _STATIC]))
+    rows.sort()
+    return np.array([r[1] for r in rows])
+
+
+def _torque_section(results: list[V.Result], claims: list[V.Claim], data: V.Data) -> list[str]:
+    lines = ["## The input torque Td", ""]
+    res = next((r for r in results if r.claim and r.claim.check["kind"] == "torque_fit"), None)
+    if res is None or "fit" not in res.evidence:
+        lines += ["The torque sweep was not given; the default Td of `conf/model/zhou2015.yaml` "
+                  "stands unverified.", ""]  # fmt: skip
+        return lines
+    fit: V.TorqueFit = res.evidence["fit"]
+    w = data.waterfall(str(res.claim.check["sweep"])) if res.claim else None
+    static = _static_equilibrium(w) if w is not None else None
+    lines += [
+        "The paper gives no input torque (READING 5); the load torque balances it, "
+        "Tl = Td rb2/rb1. Td sets the static levels (the mesh preload moves y1, yb1, y2, yb3 "
+        "and twists the shafts) and leaves the spectra's lines almost unchanged; the paper's "
+        "only clue is the centre of its waveform axes (Figures 4-5). The table gives the mean "
+        "over the kept window of each run of the Td sweep (experiment `torque`) beside the "
+        "paper's axis centres, and the misfit, the sum over the six signals of "
+        "ln(ours/paper)^2 (a wrong sign counts as a factor 100).",
+        "",
+        "| Td (N m) | " + " | ".join(fit.signals) + " | misfit |",
+        "|---|" + "---|" * (len(fit.signals) + 1),
+        "| paper (axis centres) | " + " | ".join(f"{v:.3g}" for v in fit.paper) + " | |",
+    ]
+    best_i = int(np.nanargmin(fit.cost))
+    for i, td in enumerate(fit.td):
+        row = " | ".join(f"{v:.3g}" for v in fit.means[i])
+        b = "**" if i == best_i else ""
+        lines.append(f"| {b}{td:.0f}{b} | {row} | {b}{fit.cost[i]:.3g}{b} |")
+    lines += ["", f"Means over the window (m, rad). Least squares over Td, with the means "
+              f"interpolated linearly between the sweep's points, gives **Td = "
+              f"{fit.best_td:.0f} N m** (misfit {fit.best_cost:.3g}, rms log ratio "
+              f"{math.sqrt(fit.best_cost / len(fit.signals)):.2f}).", ""]  # fmt: skip
+    lat = [i for i, n in enumerate(fit.signals) if not n.startswith("theta")]
+    if lat:
+        sub = V.torque_fit(w, {fit.signals[i]: fit.paper[i] for i in lat}) if w is not None \
+            else None  # fmt: skip
+        if sub is not None:
+            lines += [f"The torsional means hold the slow drift of the rigid-body mode (see "
+                      f"the disagreements on theta); the four lateral levels alone give "
+                      f"Td = {sub.best_td:.0f} N m.", ""]  # fmt: skip
+    if static is not None and static.shape == fit.means.shape:
+        with np.errstate(invalid="ignore", divide="ignore"):
+            sc = V.log_misfit(static, np.array(fit.paper)).sum(axis=1)
+        fine = np.linspace(fit.td.min(), fit.td.max(), 2001)
+        interp = np.stack([np.interp(fine, fit.td, static[:, j]) for j in range(static.shape[1])],
+                          axis=1)  # fmt: skip
+        with np.errstate(invalid="ignore", divide="ignore"):
+            fc = V.log_misfit(interp, np.array(fit.paper)).sum(axis=1)
+        td_static = float(fine[int(np.nanargmin(fc))])
+        lines += ["The static equilibrium itself (`gearpipe.equilibrium`, from each run's "
+                  "configuration), without any dynamics:", "",
+                  "| Td (N m) | " + " | ".join(fit.signals) + " | misfit |",
+                  "|---|" + "---|" * (len(fit.signals) + 1)]  # fmt: skip
+        for i, td in enumerate(fit.td):
+            lines.append(f"| {td:.0f} | " + " | ".join(f"{v:.3g}" for v in static[i])
+                         + f" | {sc[i]:.3g} |")  # fmt: skip
+        lines += ["", f"Its best fit is Td = {td_static:.0f} N m.", ""]
+    default = fit.default_td
+    lines += [f"**Default.** `conf/model/zhou2015.yaml` has Td = {default:.0f} N m: "
+              f"{'within' if res.verdict == V.AGREE else 'outside'} 10 % of the best fit "
+              f"({fit.best_td:.0f} N m), and a round value, so it stays the documented default "
+              f"(claim `torque-fit`: {res.verdict}). The spectra hardly depend on Td: see the "
+              f"table below, from the waterfall of experiment `torque`.", ""]  # fmt: skip
+    if w is not None:
+        lines += _torque_spectra(w)
+    return lines
+
+
+def _torque_spectra(w: object) -> list[str]:
+    """Lines of the base-case spectra along the Td sweep."""
+    rows = [("y1", "f2"), ("y1", "fm"), ("x1", "f3"), ("theta1", "fm"), ("theta2", "f2")]
+    out = ["Lines of the spectra along the Td sweep (amplitudes, m or rad):", "",
+           "| Td (N m) | " + " | ".join(f"{f} of {s}" for s, f in rows) + " |",
+           "|---|" + "---|" * len(rows)]  # fmt: skip
+    cols = []
+    td = None
+    for s, f in rows:
+        td, y = V.sweep_line(w, s, f)  # type: ignore[arg-type]
+        cols.append(y)
+    assert td is not None
+    for i, t in enumerate(td):
+        out.append(f"| {t:.0f} | " + " | ".join(f"{c[i]:.3g}" for c in cols) + " |")
+    spread = [float(c.max() / c.min()) if c.min() > 0 else math.inf for c in cols]
+    out += ["", "Largest over smallest along the sweep: " + ", ".join(
+        f"{f} of {s} {r:.3g}" for (s, f), r in zip(rows, spread)) + ".", ""]  # fmt: skip
+    return out
+
+
+def markdown(results: list[V.Result], claims: list[V.Claim], data: V.Data,
+             figures: Mapping[str, Path], md_dir: Path, claims_path: Path) -> str:  # fmt: skip
+    """The report as Markdown (figures referenced relative to ``md_dir``)."""
+    from .figures import BY_NAME
+
+    n = Counter(r.verdict for r in results)
+    now = _dt.datetime.now(_dt.UTC).isoformat(timespec="seconds")
+    lines = [
+        "# Validation against Zhou et al. (2015)",
+        "",
+        f"{REFERENCE}. Generated {now} by gearpipe {__version__} from the pipeline's NetCDF "
+        f"results and the claims file `{claims_path.name}` ({len(claims)} claims); every "
+        "verdict and every number below is computed from the data, none is typed.",
+        "",
+        "**How.** Each claim of sections 3, 3.1-3.3 and 4 of the paper is written as a check "
+        "(`conf/validation/claims.yaml`, evaluated by `gearpipe.validation`). A line is "
+        "*visible* when it is at least 0.5 % of the panel's largest line and 3 times the "
+        "median of the spectrum within 25 Hz; order-of-magnitude checks agree within a factor "
+        "3; trends use the Spearman rank correlation (beyond 0.6). Runs: the base case "
+        "(Table 1, Td = 800 N m, READING.md's decisions), RK4 dt = 2e-5 s, window t = 1.0-1.6 "
+        "s; spectra with a Hann window, 1.667 Hz resolution.",
+        "",
+        f"**Summary.** {n[V.AGREE]} agree, {n[V.DISAGREE]} disagree, {n[V.NA]} not evaluated, "
+        f"of {len(results)} claims.",
+        "",
+        "| claim | source | the paper says | paper | ours | verdict |",
+        "|---|---|---|---|---|---|",
+    ]
+    section = None
+    for r in results:
+        c = r.claim
+        assert c is not None
+        if c.section != section:
+            section = c.section
+            lines.append(f"| **{_cell(section)}** | | | | | |")
+        verdict = _MARK[r.verdict]
+        if r.verdict == V.DISAGREE:
+            verdict = f"[{verdict}](#{_anchor(c.id)})"
+        lines.append(f"| `{c.id}` | {_cell(c.source)} | {_cell(c.text)} | {_cell(c.paper)} | "
+                     f"{_cell(r.ours)} | {verdict} |")  # fmt: skip
+    lines += ["", "## Disagreements explained", ""]
+    dis = [r for r in results if r.verdict == V.DISAGREE]
+    if not dis:
+        lines += ["None.", ""]
+    causes = Counter((r.claim.cause if r.claim and r.claim.explanation else "open") for r in dis)
+    if dis:
+        lines += ["By cause: " + ", ".join(f"{k} {v}" for k, v in sorted(causes.items())) + ".",
+                  ""]  # fmt: skip
+    for r in dis:
+        c = r.claim
+        assert c is not None
+        cause = c.cause if c.explanation else "open"
+        lines += [f'<a id="{_anchor(c.id)}"></a>', "", f"### `{c.id}`: {c.text}", "",
+                  f"*{c.source}.* Paper: {c.paper}. Ours: {r.ours}.", "",
+                  f"**Cause: {cause}.** " + (r.explanation or
+                  "No explanation yet: the claim's check disagrees and the mechanism is not "
+                  "identified."), ""]  # fmt: skip
+        for e in r.extra:
+            lines.append(f"- evidence, {e.label}: {e.ours}"
+                         + (f" ({e.verdict})" if e.verdict != V.NA else ""))  # fmt: skip
+        if r.extra:
+            lines.append("")
+        if c.figure:
+            lines += [f"Figure: [{c.figure}](#fig-{c.figure}).", ""]
+    lines += _torque_section(results, claims, data)
+    lines += ["## Figures", ""]
+    for stem in sorted(figures) if figures else []:
+        spec = BY_NAME.get(stem)
+        caption = spec.caption if spec else stem
+        path = Path(figures[stem])
+        lines += [f'<a id="fig-{stem}"></a>', "", f"**{stem}.** {caption}", ""]
+        if path.exists():
+            rel = os.path.relpath(path, md_dir)
+            lines += [f"![{stem}]({Path(rel).as_posix()})", ""]
+        else:
+            lines += [f"*(figure not available: {path.as_posix()})*", ""]
+    return "\n".join(lines) + "\n"
+
+
+# --------------------------------------------------------------------------- HTML
+
+_CSS = """
+body { font-family: sans-serif; max-width: 80em; margin: 2em auto; padding: 0 1em;
+       line-height: 1.4; color: #222; }
+table { border-collapse: collapse; font-size: 0.85em; margin: 1em 0; }
+th, td { border: 1px solid #ccc; padding: 0.25em 0.5em; vertical-align: top; text-align: left; }
+th { background: #eee; }
+tr.section td { background: #f4f4f4; font-weight: bold; }
+.agree { color: #176117; }
+.disagree { color: #a31515; font-weight: bold; }
+.na { color: #777; }
+code { background: #f4f4f4; padding: 0 0.2em; }
+img { max-width: 100%; border: 1px solid #ddd; }
+h3 { margin-top: 1.5em; }
+"""
+
+
+def _inline(md: str) -> str:
+    """Inline Markdown (code, bold, italic, links) of one escaped line to HTML."""
+    s = _html.escape(md, quote=False)
+    s = re.sub(r"`([^`]+)`", r"<code>\1</code>", s)
+    s = re.sub(r"\*\*([^*]+)\*\*", r"<strong>\1</strong>", s)
+    s = re.sub(r"(?<![\w*])\*([^*]+)\*(?![\w*])", r"<em>\1</em>", s)
+    s = re.sub(r"\[([^\]]+)\]\(([^)]+)\)", r'<a href="\2">\1</a>', s)
+    return s
+
+
+def html_from_markdown(md: str, figures: Mapping[str, Path], md_dir: Path) -> str:
+    """A self-contained HTML page from the report's Markdown: tables, headings, lists,
+    paragraphs; each figure image embedded as base64 PNG."""
+    out: list[str] = []
+    table: list[str] = []
+    para: list[str] = []
+    items: list[str] = []
+
+    def flush() -> None:
+        if para:
+            out.append("<p>" + " ".join(_inline(p) for p in para) + "</p>")
+            para.clear()
+        if items:
+            out.append("<ul>" + "".join(f"<li>{_inline(i)}</li>" for i in items) + "</ul>")
+            items.clear()
+        if table:
+            rows = [r.strip().strip("|").split(" | ") for r in table]
+            head, body = rows[0], rows[2:]
+            h = "".join(f"<th>{_inline(c.strip())}</th>" for c in head)
+            b = []
+            for r in body:
+                cells = [c.strip() for c in r]
+                if len(cells) > 1 and cells[0].startswith("**") and not any(cells[1:]):
+                    b.append(f'<tr class="section"><td colspan="{len(head)}">'
+                             f"{_inline(cells[0])}</td></tr>")  # fmt: skip
+                    continue
+                tds = []
+                for c in cells:
+                    cls = ""
+                    if "disagree" in c:
+                        cls = ' class="disagree"'
+                    elif c == "agree":
+                        cls = ' class="agree"'
+                    elif c == "n.a.":
+                        cls = ' class="na"'
+                    tds.append(f"<td{cls}>{_inline(c.replace(chr(92) + '|', '|'))}</td>")
+                b.append("<tr>" + "".join(tds) + "</tr>")
+            out.append(f"<table><thead><tr>{h}</tr></thead><tbody>{''.join(b)}</tbody></table>")
+            table.clear()
+
+    for line in md.splitlines():
+        img = re.fullmatch(r"!\[([^\]]*)\]\(([^)]+)\)", line.strip())
+        if line.startswith("|"):
+            if para or items:
+                flush()
+            table.append(line)
+            continue
+        if table:
+            flush()
+        if not line.strip():
+            flush()
+        elif line.startswith("<a id="):
+            flush()
+            out.append(line)
+        elif img:
+            flush()
+            stem, rel = img.group(1), img.group(2)
+            path = Path(figures.get(stem, md_dir / rel))
+            data = base64.b64encode(path.read_bytes()).decode("ascii")
+            out.append(f'<p><img alt="{_html.escape(stem)}" '
+                       f'src="data:image/png;base64,{data}"></p>')  # fmt: skip
+        elif line.startswith("#"):
+            flush()
+            level = len(line) - len(line.lstrip("#"))
+            out.append(f"<h{level}>{_inline(line[level:].strip())}</h{level}>")
+        elif line.startswith("- "):
+            if para:
+                out.append("<p>" + " ".join(_inline(p) for p in para) + "</p>")
+                para.clear()
+            items.append(line[2:])
+        else:
+            para.append(line)
+    flush()
+    body = "\n".join(out)
+    return ("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+            "<title>Validation against Zhou et al. (2015)</title>\n"
+            f"<style>{_CSS}</style>\n</head>\n<body>\n{body}\n</body>\n</html>\n")  # fmt: skip
+
+
+def build(claims: Path, runs: Mapping[str, Path], spectra: Mapping[str, Path],
+          waterfalls: Mapping[str, Path], figures: Mapping[str, Path], markdown: Path,
+          html: Path) -> None:  # fmt: skip
+    """Evaluate the claims file on the results and write the report (Markdown and HTML).
+
+    ``runs``/``spectra`` by experiment name (fig04, fig06, fig09, evidence_*), ``waterfalls``
+    by sweep name (speed, eccentricity, clearance, torque), ``figures`` by figure stem
+    (PNG paths; a missing one gets a placeholder line). Both files are written atomically.
+    """
+    claims, markdown, html = Path(claims), Path(markdown), Path(html)
+    claim_list, settings = V.load_claims(claims)
+    data = V.Data({k: Path(v) for k, v in runs.items()},
+                  {k: Path(v) for k, v in spectra.items()},
+                  {k: Path(v) for k, v in waterfalls.items()})  # fmt: skip
+    results = V.evaluate(claim_list, data, settings)
+    figs = {k: Path(v) for k, v in figures.items()}
+    md = _markdown(results, claim_list, data, figs, markdown.parent.resolve(), claims)
+    _write(markdown, md)
+    _write(html, html_from_markdown(md, figs, markdown.parent.resolve()))
+
+
+_markdown = markdown

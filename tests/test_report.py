@@ -1,0 +1,98 @@
+"""The report builder on a tiny pipeline: every experiment with short runs and two or three
+points per sweep; both files are written, every claim has a row, figures are embedded."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+
+from gearpipe import dataset, report, simulate, spectra
+from gearpipe import experiments as E
+from gearpipe import validation as V
+from gearpipe.config import CONF_DIR
+
+CLAIMS = CONF_DIR / "validation" / "claims.yaml"
+SHORT = ["solver.t_end=0.5", "solver.t_keep=0.2"]
+TINY = {
+    "speed": ["model.n1=500,900"],
+    "eccentricity": ["model.gear1.rho=2e-6,4e-6"],
+    "clearance": ["model.bearing1.gamma0=0.0,2e-7,1e-6"],
+    "torque": ["model.Td=600.0,800.0,1000.0"],
+}
+# a 1x1 PNG
+PNG = bytes.fromhex(
+    "89504e470d0a1a0a0000000d4948445200000001000000010806000000"
+    "1f15c4890000000d49444154789c6360000002000154a24f5d0000000049454e44ae426082"
+)
+
+
+@pytest.fixture(scope="module")
+def tiny(tmp_path_factory: pytest.TempPathFactory) -> dict[str, dict[str, Path]]:
+    d = tmp_path_factory.mktemp("tiny")
+    runs: dict[str, Path] = {}
+    specs: dict[str, Path] = {}
+    falls: dict[str, Path] = {}
+    for exp in E.names():
+        ovr = TINY.get(exp, []) + SHORT
+        axis = E.sweep_axis(exp)
+        sps = []
+        for q in E.points(exp, ovr):
+            run = simulate.run(E.config(q))
+            sp = spectra.spectrum(run, E.spectrum_settings())
+            if axis is None:
+                runs[exp] = dataset.write(run, d / "runs" / f"{exp}.nc")
+                specs[exp] = dataset.write(sp, d / "spectra" / f"{exp}.nc")
+            sps.append(sp)
+        if axis is not None:
+            assert exp in TINY, f"new sweep {exp}: give it a tiny override"
+            falls[exp] = dataset.write(spectra.waterfall(sps, axis), d / "wf" / f"{exp}.nc")
+    fig = d / "results" / "figures" / "fig04_lateral_base.png"
+    fig.parent.mkdir(parents=True)
+    fig.write_bytes(PNG)
+    figs = {"fig04_lateral_base": fig,
+            "fig08_speed_spectra": d / "results" / "figures" / "fig08_speed_spectra.png"}
+    return {"runs": runs, "spectra": specs, "waterfalls": falls, "figures": figs, "dir": {"d": d}}
+
+
+def test_report_has_every_claim_and_both_files(tiny: dict[str, dict[str, Path]]) -> None:
+    out = tiny["dir"]["d"] / "results"
+    md, html = out / "report.md", out / "report.html"
+    report.build(CLAIMS, tiny["runs"], tiny["spectra"], tiny["waterfalls"], tiny["figures"],
+                 md, html)  # fmt: skip
+    text = md.read_text()
+    claims, _ = V.load_claims(CLAIMS)
+    rows = set(re.findall(r"^\| `([^`]+)` \|", text, flags=re.M))
+    assert rows == {c.id for c in claims}
+    for heading in ("## Disagreements explained", "## The input torque Td", "## Figures"):
+        assert heading in text
+    assert "Summary.**" in text and "gearpipe" in text
+    # every disagreement has its subsection with a cause
+    n_dis = len(re.findall(r"\| \[\*\*disagree\*\*\]\(#d-", text))
+    assert n_dis == len(re.findall(r"^### `", text, flags=re.M)) > 0
+    assert text.count("**Cause: ") == n_dis
+    # figures: relative path from results/, placeholder for the missing one
+    assert "![fig04_lateral_base](figures/fig04_lateral_base.png)" in text
+    assert "figure not available" in text
+    page = html.read_text()
+    assert page.startswith("<!DOCTYPE html>")
+    assert "data:image/png;base64," in page
+    assert "http://" not in page and "https://" not in page.replace("https://doi.org", "")
+    assert page.count("<tr>") > len(claims)
+    # the Td table: the paper row and one row per torque of the sweep
+    assert "| paper (axis centres) |" in text
+    for td in ("600", "800", "1000"):
+        assert re.search(rf"^\| (\*\*)?{td}(\*\*)? \|", text, flags=re.M)
+    assert not list(out.glob(".*.tmp"))
+
+
+def test_report_without_sweeps_marks_them_na(tiny: dict[str, dict[str, Path]],
+                                             tmp_path: Path) -> None:  # fmt: skip
+    md, html = tmp_path / "r.md", tmp_path / "r.html"
+    report.build(CLAIMS, tiny["runs"], tiny["spectra"], {}, {}, md, html)
+    text = md.read_text()
+    assert "| `fig8-x1-f3-peak-900` |" in text
+    assert "not evaluated" in text
+    assert "The torque sweep was not given" in text
+    assert html.exists()
