@@ -27,7 +27,8 @@ def main(root: Path) -> int:
     if not rows:
         print(f"no benchmark files under {root}", file=sys.stderr)
         return 1
-    print(f"{'rule':<10} {'jobs':>5} {'wall sum (s)':>13} {'wall max (s)':>13} {'max RSS (MB)':>13}")
+    head = ('rule', 'jobs', 'wall sum (s)', 'wall max (s)', 'max RSS (MB)')
+    print(f"{head[0]:<10} {head[1]:>5} {head[2]:>13} {head[3]:>13} {head[4]:>13}")
     worst = ("", 0.0, 0.0)
     for rule, jobs in sorted(rows.items()):
         wall = [j[1] for j in jobs]

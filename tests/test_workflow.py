@@ -86,6 +86,8 @@ def test_tiny_pipeline_end_to_end(tmp_path: Path) -> None:
         with xr.open_dataset(f, engine="netcdf4") as ds:
             assert ds.attrs["gearpipe_version"] == __version__
             assert "model:" in ds.attrs.get("config", ds.attrs.get("configs", ""))
+            for name in ds.variables:
+                assert {"units", "long_name"} <= set(ds[name].attrs), (f, name)
     with xr.open_dataset(res / "waterfall" / "speed.nc", engine="netcdf4") as w:
         assert list(w.n1.values) == [300.0, 600.0, 900.0] and w.n1.attrs["units"] == "r/min"
     assert (res / "benchmarks" / "simulate" / "fig04" / "000.tsv").exists()
@@ -114,7 +116,9 @@ def test_tiny_pipeline_end_to_end(tmp_path: Path) -> None:
 def test_committed_gallery_has_every_figure_under_200_kB() -> None:
     gallery = ROOT / "docs" / "gallery"
     index = (gallery / "README.md").read_text()
+    readme = (ROOT / "README.md").read_text()
     for spec in FIGURES:
+        assert f"docs/gallery/{spec.name}.png" in readme, spec.name
         assert (gallery / f"{spec.name}.png").stat().st_size < 200_000, spec.name
         assert f"({spec.name}.png)" in index and spec.caption in index
 

@@ -22,6 +22,9 @@ NUMBA_CACHE = Path("results/.numba_cache").resolve()
 os.environ.setdefault("NUMBA_CACHE_DIR", str(NUMBA_CACHE))
 KERNEL_SOURCE = gearpipe.kernel.__file__
 PACKAGE_DIR = Path(gearpipe.__file__).parent
+# the package modules a run's data depends on: an edit reruns every run (see also VERSION)
+RUN_CODE = [str(PACKAGE_DIR / f"{m}.py") for m in ("kernel", "params", "equilibrium",
+            "linear", "integrate", "dataset", "simulate")]
 VERSION = gearpipe.__version__
 
 

@@ -20,7 +20,7 @@ rule simulate:
     """Static equilibrium, RK4 integration and the self-describing NetCDF of one run."""
     input:
         warm=ancient("results/.numba_cache/warm.txt"),
-        kernel=KERNEL_SOURCE,
+        code=RUN_CODE,
     output:
         "results/runs/{experiment}/{point}.nc",
     params:

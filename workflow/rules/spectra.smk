@@ -4,7 +4,8 @@
 rule spectrum:
     """One-sided amplitude spectra of the 16 coordinates over the run's kept window."""
     input:
-        "results/runs/{experiment}/{point}.nc",
+        run="results/runs/{experiment}/{point}.nc",
+        code=str(PACKAGE_DIR / "spectra.py"),
     output:
         "results/spectra/{experiment}/{point}.nc",
     params:
@@ -21,7 +22,8 @@ rule spectrum:
 rule waterfall:
     """A sweep's spectra stacked along the swept parameter (a real coordinate with units)."""
     input:
-        lambda w: [spectrum_path(w.sweep, p) for p in POINTS[w.sweep]],
+        spectra=lambda w: [spectrum_path(w.sweep, p) for p in POINTS[w.sweep]],
+        code=str(PACKAGE_DIR / "spectra.py"),
     output:
         "results/waterfall/{sweep}.nc",
     params:

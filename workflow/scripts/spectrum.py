@@ -2,4 +2,4 @@
 from gearpipe import pipeline
 
 pipeline.start_log(snakemake.log[0])  # noqa: F821 - injected by Snakemake
-pipeline.spectrum_file(snakemake.input[0], snakemake.params.settings, snakemake.output[0])  # noqa: F821
+pipeline.spectrum_file(snakemake.input.run, snakemake.params.settings, snakemake.output[0])  # noqa: F821
