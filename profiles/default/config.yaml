@@ -5,4 +5,5 @@ printshellcmds: true
 show-failed-logs: true     # print the log of a failed job
 rerun-incomplete: true     # a job interrupted mid-way is rerun, never trusted
 keep-going: false
-latency-wait: 5
+# (no latency-wait here: Snakemake merges this profile into --profile runs key by key, and a
+#  value here would override profiles/slurm's 60 s)

@@ -15,6 +15,10 @@ default-resources:
   cpus_per_task: 1
   # slurm_partition: <your partition>   # uncomment, or your site's default partition is used
   # slurm_account: <your account>
+# A run and its spectrum go to SLURM as one job (each job costs two Snakemake start-ups).
+groups:
+  simulate: point
+  spectrum: point
 # First status check after 2 s (the default 40 s dominates for jobs of a few seconds).
 slurm-init-seconds-before-status-checks: 2
 # Clusters without an accounting database (sacct fails silently there): uncomment.
