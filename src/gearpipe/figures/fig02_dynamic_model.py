@@ -36,6 +36,7 @@ from .schematic import (
 )
 from .style import plt
 
+GEAR2_DRAWN = 0.6  #: smallest drawn radius of gear 2, as a fraction of rb1
 RHO_DRAWN = 0.35  #: drawn eccentricity as a fraction of the base radius (exaggerated)
 MESH_DRAWN = 0.8  #: drawn length of the mesh element along the line of action (m)
 
@@ -85,9 +86,11 @@ def _transverse(ax: Axes, model: Mapping[str, Any]) -> None:
     d = derive(model)
     # gear 2 pulled apart from gear 1 along the line of action (MESH_DRAWN) for legibility
     o1 = np.zeros(2)
-    o2 = np.array([d.rb1 + d.rb2, MESH_DRAWN])
+    # gear 2 drawn at least 0.6 rb1 in radius (legibility; Figure 1(b) has both to scale)
+    r2 = max(d.rb2, GEAR2_DRAWN * d.rb1)
+    o2 = np.array([d.rb1 + r2, MESH_DRAWN])
     s = 1.0  # length scale of the elements (m)
-    for o, rb, face in ((o1, d.rb1, STEEL), (o2, d.rb2, "#d9e3ee")):
+    for o, rb, face in ((o1, d.rb1, STEEL), (o2, r2, "#d9e3ee")):
         ax.add_patch(Circle(tuple(o), rb, fc=face, ec=INK, lw=0.7, zorder=1))
     # supports: gear 1 to the left and downwards, gear 2 to the right and upwards
     n1 = {"ks": "$k_{s1}$", "cs": "$c_{s1}$", "kb": "$k_{b1}$", "cb": "$c_{b1}$"}
@@ -96,8 +99,8 @@ def _transverse(ax: Axes, model: Mapping[str, Any]) -> None:
     for o, rb, u, names, lab in (
         (o1, d.rb1, np.array([-1.0, 0.0]), n1, "$m_b$\n$x_{b1},x_{b2}$"),
         (o1, d.rb1, np.array([0.0, -1.0]), n1, "$m_b$\n$y_{b1},y_{b2}$"),
-        (o2, d.rb2, np.array([1.0, 0.0]), n2, "$m_b$\n$x_{b3},x_{b4}$"),
-        (o2, d.rb2, np.array([0.0, 1.0]), n2, "$m_b$\n$y_{b3},y_{b4}$"),
+        (o2, r2, np.array([1.0, 0.0]), n2, "$m_b$\n$x_{b3},x_{b4}$"),
+        (o2, r2, np.array([0.0, 1.0]), n2, "$m_b$\n$y_{b3},y_{b4}$"),
     ):
         start = o + u * (rb + 0.03)
         ax.plot(*np.array([o, start]).T, color=INK, lw=0.8, zorder=2)
@@ -109,7 +112,7 @@ def _transverse(ax: Axes, model: Mapping[str, Any]) -> None:
         else:
             ax.text(c[0], c[1] - 0.08, lab, ha="center", va="top", fontsize=6)
     # mesh along the line of action (x = rb1 between the two tangent points)
-    t1, t2 = np.array([d.rb1, 0.0]), o2 - np.array([d.rb2, 0.0])
+    t1, t2 = np.array([d.rb1, 0.0]), o2 - np.array([r2, 0.0])
     ax.plot([t1[0], t2[0]], [t1[1] - 0.08, t2[1] + 0.08], color=ACCENT, lw=0.4, ls="--")
     clear = min(0.05, d.rb1)  # the element starts where it clears gear 1 by this much
     lift = min(math.sqrt(d.rb1**2 - (d.rb1 - clear) ** 2), 0.5 * MESH_DRAWN)
@@ -123,15 +126,15 @@ def _transverse(ax: Axes, model: Mapping[str, Any]) -> None:
                 ha="right", va="bottom", fontsize=6.5,
                 arrowprops={"arrowstyle": "-", "lw": 0.4, "color": INK})  # fmt: skip
     # coordinates, rotations, mass centres
-    for o, rb, k, sense, rho_ang in ((o1, d.rb1, "1", -1, -35.0), (o2, d.rb2, "2", 1, -60.0)):
-        L = 0.55 * rb if k == "1" else 1.6 * rb
+    for o, rb, k, sense, rho_ang in ((o1, d.rb1, "1", -1, -35.0), (o2, r2, "2", 1, -60.0)):
+        L = 0.55 * rb
         arrow(ax, o, o + (L, 0))
         arrow(ax, o, o + (0, L))
         ax.text(o[0] + L, o[1] + 0.01, f"$x_{k}$", color=ACCENT, ha="left", va="bottom",
                 fontsize=7)  # fmt: skip
         ax.text(o[0] + 0.01, o[1] + L, f"$y_{k}$", color=ACCENT, ha="left", va="bottom",
                 fontsize=7)  # fmt: skip
-        r_arc = 0.35 * rb if k == "1" else 0.7 * rb
+        r_arc = 0.35 * rb
         a0, a1 = (110.0, 160.0) if k == "1" else (200.0, 250.0)
         if sense < 0:
             a0, a1 = a1, a0
@@ -154,7 +157,7 @@ def _transverse(ax: Axes, model: Mapping[str, Any]) -> None:
     ax.text(*(o1 + (0.04, -0.62 * d.rb1)), "gear 1: $m_1, J_1$\n(base circle $r_{b1}$)",
             ha="left", va="center", fontsize=6.5)  # fmt: skip
     ax.annotate("gear 2: $m_2, J_2$\n(base circle $r_{b2}$)",
-                xy=tuple(o2 + d.rb2 * np.array([math.cos(-1.2), math.sin(-1.2)])),
+                xy=tuple(o2 + r2 * np.array([math.cos(-1.2), math.sin(-1.2)])),
                 xytext=(d.rb1 + 0.1, 0.3 * MESH_DRAWN), ha="left", va="center", fontsize=6.5,
                 arrowprops={"arrowstyle": "-", "lw": 0.4, "color": INK})  # fmt: skip
     # gravity
@@ -164,17 +167,17 @@ def _transverse(ax: Axes, model: Mapping[str, Any]) -> None:
     ax.text(
         0.99,
         0.01,
-        "gear 2 drawn apart along $y$;\n"
+        f"gear 2 drawn apart along $y$, $\\times{num(r2 / d.rb2, 2)}$ in size;\n"
         f"$\\rho$ drawn $\\times{num(RHO_DRAWN * d.rb1 / model['gear1']['rho'], 2)}$"
-        f" ($\\rho_1$), $\\times{num(RHO_DRAWN * d.rb2 / model['gear2']['rho'], 2)}$"
+        f" ($\\rho_1$), $\\times{num(RHO_DRAWN * r2 / model['gear2']['rho'], 2)}$"
         " ($\\rho_2$)",
         transform=ax.transAxes,
-        ha="right",
-        va="bottom",
+        ha="left",
+        va="top",
         fontsize=6,
     )
-    ax.set_xlim(-d.rb1 - 0.82, o2[0] + d.rb2 + 0.86)
-    ax.set_ylim(-d.rb1 - 0.82, o2[1] + d.rb2 + 0.84)
+    ax.set_xlim(-d.rb1 - 0.82, o2[0] + r2 + 0.86)
+    ax.set_ylim(-d.rb1 - 0.82, o2[1] + r2 + 0.84)
 
 
 def _torsional(ax: Axes, model: Mapping[str, Any]) -> None:
