@@ -94,8 +94,9 @@ def fake_run(n1: float = 500.0, gamma0: float = 2e-7, n: int = 2400) -> xr.Datas
         "Td": ((), 800.0, {"units": "N m"}),
     }
     attrs = {"title": "fake", "config": "model: {gear1: {z: 100}, gear2: {z: 25}}\n"}
-    for k, f in enumerate(spectra.FREQUENCY_NAMES):
-        attrs[f"{f}_Hz"] = n1 / 60.0 * (k + 1)
+    # the base model's ratios to n1/60: f2 = 4 f1 (z1/z2 = 4), f3, f4, fm = z1 f1
+    for f, ratio in zip(spectra.FREQUENCY_NAMES, (1.0, 4.0, 6.22, 17.78, 100.0)):
+        attrs[f"{f}_Hz"] = n1 / 60.0 * ratio
     return xr.Dataset(data, coords=coords, attrs=attrs)
 
 

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import datetime as _dt
 import os
-import tempfile
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -22,6 +21,7 @@ import yaml
 
 from . import REFERENCE, __version__
 from . import kernel as K
+from .atomic import replacing
 from .params import Derived, lookup
 
 _LONG = {
@@ -122,22 +122,10 @@ def build(
 
 def write(ds: xr.Dataset, path: str | os.PathLike[str]) -> Path:
     """Write ``ds`` to NetCDF4 at ``path`` atomically (temporary file, then rename)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     encoding = {name: dict(_ENCODING) for name in ds.data_vars}
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
-    try:
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; give the file the usual mode
+    with replacing(path) as tmp:
         ds.to_netcdf(tmp, engine="netcdf4", format="NETCDF4", encoding=encoding)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-    return path
+    return Path(path)
 
 
 def read(path: str | os.PathLike[str]) -> xr.Dataset:

@@ -86,14 +86,6 @@ def points(experiment: str, overrides: Sequence[str] = ()) -> list[Point]:
     ]
 
 
-def point(experiment: str, point_id: str, overrides: Sequence[str] = ()) -> Point:
-    """The point of ``experiment`` named ``point_id``."""
-    for p in points(experiment, overrides):
-        if p.id == point_id:
-            return p
-    raise KeyError(f"experiment {experiment!r} has no point {point_id!r}")
-
-
 @cache
 def _composed(fixed: tuple[str, ...]) -> DictConfig:
     return load(fixed)

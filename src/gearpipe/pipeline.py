@@ -8,7 +8,6 @@ Every writer is atomic (temporary file, then rename): a failed job leaves no out
 from __future__ import annotations
 
 import logging
-import os
 import sys
 import time
 from collections.abc import Mapping, Sequence
@@ -17,10 +16,9 @@ from typing import Any
 
 import yaml
 
+from .atomic import PathLike, write_bytes, write_text
+
 log = logging.getLogger("gearpipe.pipeline")
-
-PathLike = str | os.PathLike[str]
-
 
 def start_log(path: PathLike) -> None:
     """Send stderr and the package's logging to the job's log file (line-buffered)."""
@@ -41,7 +39,7 @@ def warm_numba(flag: PathLike) -> float:
     t0 = time.perf_counter()
     simulate.run(job_config(load(["solver.t_end=0.002", "solver.t_keep=0.001"])))
     elapsed = time.perf_counter() - t0
-    _write_text(flag, f"numba {numba.__version__}\ncache_dir {numba.config.CACHE_DIR}\n"
+    write_text(flag, f"numba {numba.__version__}\ncache_dir {numba.config.CACHE_DIR}\n"
                 f"warm-up {elapsed:.2f} s\n")
     log.info("kernel ready in %.2f s (cache %s)", elapsed, numba.config.CACHE_DIR)
     return elapsed
@@ -93,18 +91,6 @@ def table1_files(model: Mapping[str, Any], md: PathLike, csv: PathLike) -> None:
     table1.write(model, md, csv)
 
 
-def _write_text(path: PathLike, text: str) -> None:
-    import tempfile
-
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-    with os.fdopen(fd, "w") as f:
-        f.write(text)
-    os.chmod(tmp, 0o644)
-    os.replace(tmp, path)
-
-
 def gallery_files(names: Sequence[str], pngs: Sequence[PathLike], outputs: Sequence[PathLike],
                   width: int = 1000, max_bytes: int = 200_000) -> None:
     """Previews of the figures (``width`` px wide, palette PNG under ``max_bytes``) and a
@@ -133,14 +119,11 @@ def gallery_files(names: Sequence[str], pngs: Sequence[PathLike], outputs: Seque
                 if buf.tell() <= max_bytes or w <= 300:
                     break
                 w = int(w * 0.85)
-        dst.parent.mkdir(parents=True, exist_ok=True)
-        tmp = dst.with_name(f".{dst.name}.tmp")
-        tmp.write_bytes(buf.getvalue())
-        os.replace(tmp, dst)
+        write_bytes(dst, buf.getvalue())
         spec = BY_NAME[name]
         rows += [f"## Figure {spec.number}: `{name}`", "", f"![{name}]({dst.name})", "",
                  f"*{spec.caption}*", ""]
-    _write_text(index, "\n".join(rows))
+    write_text(index, "\n".join(rows))
 
 
 def report_files(claims: PathLike, single: Sequence[str], runs: Sequence[PathLike],

@@ -13,7 +13,6 @@ import html as _html
 import math
 import os
 import re
-import tempfile
 from collections import Counter
 from collections.abc import Mapping
 from pathlib import Path
@@ -23,25 +22,10 @@ import yaml
 
 from . import REFERENCE, __version__
 from . import validation as V
+from .atomic import write_text
 
 _MARK = {V.AGREE: "agree", V.DISAGREE: "**disagree**", V.NA: "n.a."}
 _STATIC = ("y1", "yb1", "y2", "yb3", "theta1", "theta2")
-
-
-def _write(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
 
 
 def _cell(s: str) -> str:
@@ -361,8 +345,8 @@ def build(claims: Path, runs: Mapping[str, Path], spectra: Mapping[str, Path],
     results = V.evaluate(claim_list, data, settings)
     figs = {k: Path(v) for k, v in figures.items()}
     md = _markdown(results, claim_list, data, figs, markdown.parent.resolve(), claims)
-    _write(markdown, md)
-    _write(html, html_from_markdown(md, figs, markdown.parent.resolve()))
+    write_text(markdown, md)
+    write_text(html, html_from_markdown(md, figs, markdown.parent.resolve()))
 
 
 _markdown = markdown

@@ -171,12 +171,10 @@ def waterfall(spectra: Sequence[xr.Dataset], axis: str) -> xr.Dataset:
     for f in FREQUENCY_NAMES:
         out[f].attrs = {"units": "Hz", "long_name": f"derived frequency {f} of each run"}
         out.attrs.pop(f"{f}_Hz", None)
-    if axis == "n1":
-        z1 = np.array([_z(s, "gear1") for s in spectra])
-        z2 = np.array([_z(s, "gear2") for s in spectra])
-        ratio = float(z1[0] / z2[0])
+    if axis == "n1":  # n2 = n1 z1/z2 = n1 f2/f1
         n2_attrs = {"units": "r/min", "long_name": "driven speed n1 z1/z2"}
-        out = out.assign_coords(n2=(axis, out[axis].values * ratio, n2_attrs))
+        n2 = np.round(out[axis].values * out["f2"].values / out["f1"].values, 9)
+        out = out.assign_coords(n2=(axis, n2, n2_attrs))
     for k in ("config", "derived"):
         out.attrs.pop(k, None)
     out.attrs["history"] = f"{_dt.datetime.now(_dt.UTC).isoformat(timespec='seconds')}: " \
@@ -188,8 +186,3 @@ def waterfall(spectra: Sequence[xr.Dataset], axis: str) -> xr.Dataset:
         "order the runs were given"
     return out
 
-
-def _z(s: xr.Dataset, gear: str) -> int:
-    import yaml
-
-    return int(yaml.safe_load(s.attrs["config"])["model"][gear]["z"])

@@ -12,12 +12,11 @@ import csv
 import io
 import math
 import os
-import tempfile
 from collections.abc import Mapping
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 
+from .atomic import write_text
 from .params import derive, lookup
 
 DERIVED_DIGITS = 6  #: significant digits of the derived rows
@@ -207,22 +206,8 @@ def csv_text(model: Mapping[str, Any]) -> str:
     return buf.getvalue()
 
 
-def _write_atomic(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="") as f:
-            f.write(text)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
 def write(model: Mapping[str, Any], md_path: str | os.PathLike[str],
           csv_path: str | os.PathLike[str]) -> None:  # fmt: skip
     """Write Table 1 as Markdown and CSV, each atomically (temp file, then rename)."""
-    _write_atomic(Path(md_path), markdown(model))
-    _write_atomic(Path(csv_path), csv_text(model))
+    write_text(md_path, markdown(model))
+    write_text(csv_path, csv_text(model))

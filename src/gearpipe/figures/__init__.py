@@ -2,7 +2,7 @@
 
 Every figure module has ``draw(inputs: Inputs) -> matplotlib.figure.Figure``; it reads only
 the NetCDF files (or the resolved model) it is given, never the kernel.
-``FIGURES`` says, per output name ``figNN_<name>``, which module draws it, which
+``FIGURES`` says, per output name ``figNN_<name>`` (also the module that draws it), which
 experiments' runs and spectra and which sweeps' waterfalls it reads, and the paper's caption.
 """
 
@@ -26,8 +26,7 @@ class Inputs:
 
 @dataclass(frozen=True)
 class FigureSpec:
-    name: str  # output stem, figNN_<name>
-    module: str  # module of gearpipe.figures holding draw()
+    name: str  # output stem, figNN_<name>; also the module of gearpipe.figures with draw()
     caption: str  # the paper's caption (with our note where it differs)
     runs: tuple[str, ...] = ()  # experiments whose run and spectrum it reads
     waterfalls: tuple[str, ...] = ()  # sweeps whose waterfall it reads
@@ -40,44 +39,44 @@ class FigureSpec:
 
 _BASE = "n1 = 500 r/min, rho1 = 2.0e-6 m, rho2 = 2.0e-5 m"
 FIGURES: tuple[FigureSpec, ...] = (
-    FigureSpec("fig01_physical_model", "fig01_physical_model",
+    FigureSpec("fig01_physical_model",
                "Physical model of spur gear rotor bearing system.", model=True),
-    FigureSpec("fig02_dynamic_model", "fig02_dynamic_model",
+    FigureSpec("fig02_dynamic_model",
                "Dynamic model of spur gear rotor bearing system.", model=True),
-    FigureSpec("fig03_rolling_bearing", "fig03_rolling_bearing",
+    FigureSpec("fig03_rolling_bearing",
                "Rolling bearing model.", model=True),
-    FigureSpec("fig04_lateral_base", "fig04_lateral_base",
+    FigureSpec("fig04_lateral_base",
                f"Lateral waveform and frequency spectrum at {_BASE}.", runs=("fig04",)),
-    FigureSpec("fig05_torsional_base", "fig05_torsional_base",
+    FigureSpec("fig05_torsional_base",
                f"Torsional waveform and frequency spectrum at {_BASE}.", runs=("fig04",)),
-    FigureSpec("fig06_lateral_700rpm", "fig06_lateral_700rpm",
+    FigureSpec("fig06_lateral_700rpm",
                "Lateral waveform and frequency spectrum at n1 = 700 r/min, "
                "rho1 = 2.0e-6 m, rho2 = 2.0e-5 m.", runs=("fig06",)),
-    FigureSpec("fig07_torsional_700rpm", "fig07_torsional_700rpm",
+    FigureSpec("fig07_torsional_700rpm",
                "Torsional waveform and frequency spectrum at n1 = 700 r/min, "
                "rho1 = 2.0e-6 m, rho2 = 2.0e-5 m.", runs=("fig06",)),
-    FigureSpec("fig08_speed_spectra", "fig08_speed_spectra",
+    FigureSpec("fig08_speed_spectra",
                "3D frequency spectrum of the gears in lateral and torsional directions "
                "(versus rotational speed).", waterfalls=("speed",)),
-    FigureSpec("fig08_speed_spectra_map", "fig08_speed_spectra_map",
+    FigureSpec("fig08_speed_spectra_map",
                "Figure 8 as colour maps: amplitude (log scale) over frequency and speed.",
                waterfalls=("speed",)),
-    FigureSpec("fig09_lateral_eccentricity", "fig09_lateral_eccentricity",
+    FigureSpec("fig09_lateral_eccentricity",
                "Waveform and spectrum diagram at n1 = 500 r/min, rho1 = 4.0e-6 m, "
                "rho2 = 4.0e-5 m.", runs=("fig09",)),
-    FigureSpec("fig10_torsional_eccentricity", "fig10_torsional_eccentricity",
+    FigureSpec("fig10_torsional_eccentricity",
                "Torsional waveform and spectrum diagram at n1 = 500 r/min, rho1 = 4.0e-6 m, "
                "rho2 = 4.0e-5 m.", runs=("fig09",)),
-    FigureSpec("fig11_eccentricity_spectra", "fig11_eccentricity_spectra",
+    FigureSpec("fig11_eccentricity_spectra",
                "3D frequency spectrum of the gears in lateral and torsional directions "
                "(versus eccentricity).", waterfalls=("eccentricity",)),
-    FigureSpec("fig11_eccentricity_spectra_map", "fig11_eccentricity_spectra_map",
+    FigureSpec("fig11_eccentricity_spectra_map",
                "Figure 11 as colour maps: amplitude (log scale) over frequency and "
                "eccentricity.", waterfalls=("eccentricity",)),
-    FigureSpec("fig12_clearance_spectra", "fig12_clearance_spectra",
+    FigureSpec("fig12_clearance_spectra",
                "3D frequency spectrum of the gears in lateral and torsional directions "
                "(versus bearing clearance).", waterfalls=("clearance",)),
-    FigureSpec("fig12_clearance_spectra_map", "fig12_clearance_spectra_map",
+    FigureSpec("fig12_clearance_spectra_map",
                "Figure 12 as colour maps: amplitude (log scale) over frequency and "
                "clearance.", waterfalls=("clearance",)),
 )
@@ -88,7 +87,7 @@ BY_NAME = {f.name: f for f in FIGURES}
 def draw(name: str, inputs: Inputs) -> Any:
     """The matplotlib Figure ``name`` (a key of :data:`BY_NAME`) drawn from ``inputs``."""
     spec = BY_NAME[name]
-    module = importlib.import_module(f"{__name__}.{spec.module}")
+    module = importlib.import_module(f"{__name__}.{spec.name}")
     return module.draw(inputs)
 
 

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import os
-import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -15,6 +14,8 @@ matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt
 from matplotlib.figure import Figure
+
+from ..atomic import replacing
 
 DPI = 200  #: raster resolution of the PNG files (dots per inch)
 
@@ -45,19 +46,9 @@ _METADATA = {
 def save(fig: Figure, outputs: Sequence[str | os.PathLike[str]]) -> None:
     """Save ``fig`` to each path (format from the suffix; PNG at :data:`DPI`), atomically."""
     for out in outputs:
-        path = Path(out)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fmt = path.suffix.lstrip(".").lower()
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=f".{fmt}", dir=path.parent)
-        os.close(fd)
-        try:
+        fmt = Path(out).suffix.lstrip(".").lower()
+        with replacing(out, suffix=f".{fmt}") as tmp:
             fig.savefig(tmp, format=fmt, dpi=DPI, metadata=_METADATA.get(fmt))
-            os.chmod(tmp, 0o644)
-            os.replace(tmp, path)
-        except BaseException:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-            raise
     plt.close(fig)
 
 
