@@ -3,6 +3,7 @@
 #   snakemake -j2 figures          # runs -> spectra -> waterfalls -> figures, tables, report
 #   snakemake -j2 gallery          # also refresh the small previews in docs/gallery/
 #   snakemake -j2 mesh             # figures of the mesh options (TVMS), results/mesh/
+#   snakemake -j2 dynamics         # beyond the paper: modes, Campbell, orbits, bifurcations
 #   snakemake --profile profiles/slurm figures     # the same on a SLURM cluster
 #
 # The runs are the Hydra experiments of conf/experiment/ (a sweep is written once, in its
@@ -22,6 +23,13 @@ rule figures:
         TABLE_FILES,
         REPORT_FILES,
     default_target: True
+
+
+rule dynamics:
+    """Beyond the paper: modes and Campbell diagram, orbits and Poincare sections,
+    bifurcations, up/down sweeps, run-up (results/modal/, results/dynamics/, figures)."""
+    input:
+        lambda w: DYNAMICS_FILES,
 
 
 include: "workflow/rules/simulate.smk"

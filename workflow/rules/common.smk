@@ -103,6 +103,9 @@ def figure_inputs(wildcards):
 FIGURE_FILES = [f"results/figures/{name}.{ext}" for name in FIGURES for ext in ("png", "pdf")]
 TABLE_FILES = ["results/tables/table1.md", "results/tables/table1.csv"]
 REPORT_FILES = ["results/report.md", "results/report.html"]
+#: the outputs of the `dynamics` target; each rule file of an analysis beyond the paper
+#: (workflow/rules/*.smk) appends its own
+DYNAMICS_FILES = []
 GALLERY_FILES = [f"docs/gallery/{name}.png" for name in FIGURES] + ["docs/gallery/README.md"]
 REPORT_INPUTS = {single_run(e) for e in SINGLE} | {single_spectrum(e) for e in SINGLE}
 REPORT_INPUTS |= {waterfall_path(s) for s in SWEEPS} | set(FIGURE_FILES[::2])  # the PNGs
