@@ -1,0 +1,68 @@
+"""Poincare sections of a run: the state sampled once per period of a forcing.
+
+The stroboscopic section of a forced system samples the state at t_k = t_0 + k T. A run stores
+every coordinate q and its rate q' at a fixed interval h, so q(t_k) is read off the cubic
+Hermite interpolant through (q, q') at the two stored samples around t_k, whose error is
+O(h^4 q'''') (exact for cubics): with h = 0.1 ms and T of tens of ms the sampled points carry
+the accuracy of the stored data itself, not of the sampling.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+import xarray as xr
+
+from . import kernel as K
+
+
+def hermite(t: np.ndarray, y: np.ndarray, dy: np.ndarray, at: np.ndarray) -> np.ndarray:
+    """Cubic Hermite interpolation of samples ``y`` with rates ``dy`` at times ``t``
+    (increasing), evaluated at ``at`` (inside [t[0], t[-1]]); same units as ``y``."""
+    t, y, dy, at = (np.asarray(a, dtype=float) for a in (t, y, dy, at))
+    if at.size and (at.min() < t[0] or at.max() > t[-1]):
+        raise ValueError("hermite: sample times outside the stored window")
+    i = np.clip(np.searchsorted(t, at, side="right") - 1, 0, t.size - 2)
+    h = t[i + 1] - t[i]
+    s = (at - t[i]) / h
+    h00 = (1 + 2 * s) * (1 - s) ** 2
+    h10 = s * (1 - s) ** 2
+    h01 = s**2 * (3 - 2 * s)
+    h11 = s**2 * (s - 1)
+    return h00 * y[i] + h10 * h * dy[i] + h01 * y[i + 1] + h11 * h * dy[i + 1]
+
+
+def section_times(t_start: float, t_stop: float, period: float, phase: float = 0.0) -> np.ndarray:
+    """The times t_k = k T + phase T (s) inside [t_start, t_stop]."""
+    if not period > 0:
+        raise ValueError(f"section period must be positive, got {period!r}")
+    k0 = np.ceil((t_start - phase * period) / period - 1e-9)
+    k1 = np.floor((t_stop - phase * period) / period + 1e-9)
+    return (np.arange(k0, k1 + 1) + phase) * period
+
+
+def driven_period(ds: xr.Dataset) -> float:
+    """One revolution of the driven gear, 60 / n2 (s), from the run's derived attributes."""
+    return 1.0 / float(ds.attrs["f2_Hz"])
+
+
+def sample(ds: xr.Dataset, period: float | None = None, names: Sequence[str] = K.COORDS,
+           phase: float = 0.0) -> xr.Dataset:
+    """Poincare section of run ``ds``: every coordinate in ``names`` and its rate at
+    t_k = (k + phase) T inside the stored window; T defaults to one revolution of the driven
+    gear. Dims ``section`` (the sample index k); coordinate ``section_time`` (s)."""
+    T = driven_period(ds) if period is None else float(period)
+    t = ds["time"].values
+    at = section_times(float(t[0]), float(t[-1]), T, phase)
+    out: dict[str, tuple] = {}
+    for name in names:
+        y, dy = ds[name].values, ds[f"{name}_dot"].values
+        units = ds[name].attrs["units"]
+        out[name] = ("section", hermite(t, y, dy, at),
+                     {"units": units, "long_name": ds[name].attrs["long_name"]
+                      + " at the Poincare section"})
+    coords = {"section_time": ("section", at, {"units": "s", "long_name":
+                                               "time of the Poincare section"})}
+    return xr.Dataset(out, coords=coords,
+                      attrs={"section_period_s": T, "section_phase": phase})

@@ -1,0 +1,37 @@
+"""The Poincare sampler: Hermite interpolation and once-per-period sections."""
+
+import numpy as np
+import xarray as xr
+
+from gearpipe import poincare
+
+
+def test_hermite_is_exact_for_cubics_and_fourth_order():
+    t = np.linspace(0.0, 1.0, 11)
+    at = np.linspace(0.0, 1.0, 97)
+    y = 2 * t**3 - t**2 + 3 * t - 1
+    dy = 6 * t**2 - 2 * t + 3
+    assert np.allclose(poincare.hermite(t, y, dy, at), 2 * at**3 - at**2 + 3 * at - 1,
+                       atol=1e-13)
+    errs = []
+    for n in (21, 41):
+        t = np.linspace(0.0, 1.0, n)
+        errs.append(np.abs(poincare.hermite(t, np.sin(5 * t), 5 * np.cos(5 * t), at)
+                           - np.sin(5 * at)).max())
+    assert 12 < errs[0] / errs[1] < 20  # O(h^4): 16 for a halved step
+
+
+def test_a_forced_linear_oscillator_gives_one_point_per_period():
+    """x'' + 2 z w x' + w^2 x = cos(W t): in steady state the section is one point."""
+    w, z, W = 2 * np.pi * 7.0, 0.05, 2 * np.pi * 3.0
+    H = 1 / (w**2 - W**2 + 2j * z * w * W)
+    t = np.arange(0.0, 4.0, 1e-3)
+    x = np.real(H * np.exp(1j * W * t))
+    v = np.real(1j * W * H * np.exp(1j * W * t))
+    ds = xr.Dataset({"x": ("time", x, {"units": "m", "long_name": "x"}),
+                     "x_dot": ("time", v, {"units": "m/s", "long_name": "rate of x"})},
+                    coords={"time": t}, attrs={"f2_Hz": 3.0})
+    sec = poincare.sample(ds, names=["x"])
+    assert sec.sizes["section"] == 12  # t = 0, 1/3, ..., 11/3 s
+    assert np.ptp(sec["x"].values) < 1e-9 * np.abs(H)
+    assert np.isclose(sec["x"].values[0], np.real(H), rtol=1e-9)
