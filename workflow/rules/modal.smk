@@ -1,0 +1,62 @@
+# Modes and Campbell diagram (docs/model.md, "Modes and Campbell diagram"): part of `dynamics`.
+#
+#   snakemake -j2 results/modal/campbell.nc   # results/modal/modes.nc, campbell.nc and figures
+#
+# Settings: conf/dynamics/modal.yaml. The model is the base model (conf/model + overrides).
+
+MODAL_SETTINGS = str(CONF_DIR / "dynamics" / "modal.yaml")
+MODAL_FIGURES = [f"results/figures/{n}.{e}" for n in ("mode_shapes", "campbell_diagram")
+                 for e in ("png", "pdf")]
+DYNAMICS_FILES += ["results/modal/modes.nc", "results/modal/campbell.nc", *MODAL_FIGURES]
+
+
+rule modal_modes:
+    """Modes linearised at the static equilibrium over the cage angles (a few seconds)."""
+    input:
+        warm="results/.numba_cache/warm.txt",  # not ancient: docs/decisions.md D11
+        settings=MODAL_SETTINGS,
+        code=code_inputs("gearpipe.modal.modes_file"),
+    output:
+        "results/modal/modes.nc",
+    params:
+        model=lambda w: base_model(),
+        version=VERSION,
+    log:
+        "results/logs/modal/modes.log",
+    script:
+        "../scripts/modal_modes.py"
+
+
+rule modal_campbell:
+    """Campbell diagram's data: bands, excitation lines and every crossing over n1."""
+    input:
+        modes="results/modal/modes.nc",
+        settings=MODAL_SETTINGS,
+        code=code_inputs("gearpipe.campbell.campbell_file"),
+    output:
+        "results/modal/campbell.nc",
+    params:
+        model=lambda w: base_model(),
+        version=VERSION,
+    log:
+        "results/logs/modal/campbell.log",
+    script:
+        "../scripts/modal_campbell.py"
+
+
+rule modal_figures:
+    """The mode shapes and the Campbell diagram (PNG and PDF)."""
+    input:
+        modes="results/modal/modes.nc",
+        campbell="results/modal/campbell.nc",
+        settings=MODAL_SETTINGS,
+        code=code_inputs("gearpipe.views.modes.mode_shapes_files",
+                         "gearpipe.views.campbell.campbell_files"),
+    output:
+        MODAL_FIGURES,
+    params:
+        version=VERSION,
+    log:
+        "results/logs/modal/figures.log",
+    script:
+        "../scripts/modal_figures.py"
