@@ -190,12 +190,15 @@ def damped_modes(system: LinearSystem, shapes: np.ndarray) -> tuple[np.ndarray, 
     rigid-body mode, whose eigenvalues are 0) gets NaN."""
     from scipy.optimize import linear_sum_assignment
 
-    M, n = system.M, K.NDOF
+    M = system.M
+    n = M.shape[0]
     Minv = np.linalg.inv(M)
     A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ system.K, -Minv @ system.C]])
     lam, Z = np.linalg.eig(A)
     scale = np.abs(lam).max()
-    osc = np.flatnonzero(lam.imag > 1e-9 * scale)
+    # oscillatory eigenvalues; the free rigid-body mode's defective double 0 (which eig
+    # returns as a pair of size ~sqrt(rounding) x scale) is not one
+    osc = np.flatnonzero((lam.imag > 1e-9 * scale) & (np.abs(lam) > 1e-6 * scale))
     fd = np.full(shapes.shape[1], np.nan)
     zeta = np.full(shapes.shape[1], np.nan)
     if osc.size == 0:
