@@ -128,3 +128,20 @@ def test_bad_settings_stop_with_one_line(tmp_path, base_model):
         bad["campbell"][key] = value
         with pytest.raises(ConfigError, match=rf"^campbell\.{named}"):
             campbell.campbell_settings(bad)
+
+
+def test_written_files_are_cf_compliant_with_parseable_units(tmp_path, base_model, modes,
+                                                              diagram):  # fmt: skip
+    """modes.nc and campbell.nc through gearpipe.dataset.write: no finding of the IOOS
+    compliance-checker (cf:1.11) and every units attribute parsed by UDUNITS."""
+    import cf_units
+    from test_compliance import cf_findings
+
+    from gearpipe.dataset import read, write
+
+    for name, ds in (("modes.nc", modes), ("campbell.nc", diagram)):
+        path = write(ds, tmp_path / name)
+        assert cf_findings(path) == set(), name
+        back = read(path)
+        for v in [*back.data_vars, *back.coords]:
+            cf_units.Unit(back[v].attrs["units"])

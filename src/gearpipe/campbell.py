@@ -34,11 +34,10 @@ import numpy as np
 import xarray as xr
 import yaml
 
-from . import __version__
 from . import kernel as K
 from .equilibrium import static_equilibrium, static_parameters
 from .linear import linear_system, undamped
-from .modal import SETTINGS, _number, _positive_int, point_modes, read_settings
+from .modal import SETTINGS, _number, _positive_int, global_attrs, point_modes, read_settings
 from .params import ConfigError, derive, pack, with_values
 
 #: the excitation lines a setting may name (attributes of gearpipe.params.Derived, Hz)
@@ -195,7 +194,7 @@ def compute(model: Mapping[str, Any], modes: xr.Dataset, settings: CampbellSetti
     mode_names = modes.mode_name.values.astype(str)
     flat = np.ones(len(n1))
     hz = "Hz"
-    n1_attrs = {"units": "r/min", "long_name": "driving speed"}
+    n1_attrs = {"units": "rpm", "long_name": "driving speed"}
     band = ("mode", "n1")
     data = {
         "frequency_min": (band, np.outer(fmin, flat), {"units": hz, "long_name": "lower edge "
@@ -208,6 +207,8 @@ def compute(model: Mapping[str, Any], modes: xr.Dataset, settings: CampbellSetti
         "mode_name": ("mode", modes.mode_name.values, {"units": "1", "long_name": "what moves"}),
         "line_frequency": (("line", "n1"), lines, {"units": hz, "long_name": "frequency of the "
                            "excitation line (order x f1, f2, f3, f4 or fm)"}),
+        "line_name": ("line", np.array(labels, dtype=object), {"units": "1", "long_name":
+                      "excitation line (order and name)"}),
         "line_excitation": ("line", np.array(names, dtype=object), {"units": "1", "long_name":
                             "excitation (gearpipe.params.Derived)"}),
         "line_order": ("line", np.array(orders), {"units": "1", "long_name": "harmonic order"}),
@@ -228,29 +229,29 @@ def compute(model: Mapping[str, Any], modes: xr.Dataset, settings: CampbellSetti
                                {"units": hz, "long_name": "mode frequency (cage-angle mean) "
                                 "at the crossing"}),
         "crossing_n1": ("crossing", np.array([c[2] for c in table]),
-                        {"units": "r/min", "long_name": "driving speed at which the line "
+                        {"units": "rpm", "long_name": "driving speed at which the line "
                          "crosses the mode's mean frequency"}),
         "crossing_n1_low": ("crossing", np.array([c[3] for c in table]),
-                            {"units": "r/min", "long_name": "driving speed at which the line "
+                            {"units": "rpm", "long_name": "driving speed at which the line "
                              "enters the band (lower edge)"}),
         "crossing_n1_high": ("crossing", np.array([c[4] for c in table]),
-                             {"units": "r/min", "long_name": "driving speed at which the line "
+                             {"units": "rpm", "long_name": "driving speed at which the line "
                               "leaves the band (upper edge)"}),
     }  # fmt: skip
     coords = {
         "n1": ("n1", n1, n1_attrs),
         "mode": ("mode", np.arange(nmode), {"units": "1", "long_name": "mode number "
                                             "(as in modes.nc)"}),
-        "line": ("line", np.array(labels), {"units": "1", "long_name": "excitation line"}),
+        "line": ("line", np.arange(len(labels)), {"units": "1", "long_name": "index of the "
+                                                  "excitation line"}),
         "crossing": ("crossing", np.arange(len(table)), {"units": "1", "long_name":
                                                           "crossing number"}),
-        "speed_check_n1": ("speed_check_n1", checks, {"units": "r/min", "long_name":
+        "speed_check_n1": ("speed_check_n1", checks, {"units": "rpm", "long_name":
                                                       "driving speed of the flatness check"}),
     }  # fmt: skip
     plain = {**vars(settings), "excitations": {k: list(v) for k, v in settings.excitations.items()}}
     attrs = {
-        "title": "Campbell diagram: mode bands against the excitation lines",
-        "gearpipe_version": __version__,
+        **global_attrs("Campbell diagram: mode bands against the excitation lines"),
         "config": yaml.safe_dump({"model": dict(model), "campbell": plain}, sort_keys=False),
         "speed_dependence_max_relative": change,
         "speed_dependence_note": "largest relative change of an elastic natural frequency "

@@ -283,6 +283,39 @@ def unique(names: Sequence[str]) -> list[str]:
 # --- the analysis over the cage-angle grid ------------------------------------------------
 
 
+def global_attrs(title: str) -> dict[str, str]:
+    """CF global attributes of an analysis file (as those of a run, gearpipe.dataset)."""
+    import datetime as dt
+
+    from . import REFERENCE
+    from .dataset import CONVENTIONS
+
+    return {"Conventions": CONVENTIONS, "title": title, "institution": "gearpipe",
+            "source": f"gearpipe {__version__}", "gearpipe_version": __version__,
+            "references": REFERENCE,
+            "history": f"{dt.datetime.now(dt.UTC).isoformat(timespec='seconds')}: created by "
+            f"gearpipe {__version__}"}  # fmt: skip
+
+
+def coordinate_scale(p: np.ndarray) -> np.ndarray:
+    """m per unit of each coordinate along the line of action: 1 for lengths, the base
+    radius of its gear for angles (rb1 for theta_d and theta1, rb2 for theta2 and theta_l)."""
+    c = np.ones(K.NDOF)
+    c[[K.I_THD, K.I_TH1]] = p[K.P_RB1]
+    c[[K.I_TH2, K.I_THL]] = p[K.P_RB2]
+    return c
+
+
+def normalised(shape: np.ndarray, scale: np.ndarray, M: np.ndarray) -> tuple[np.ndarray, float]:
+    """A shape as displacements (angles times ``scale``) over the largest of them (-), and
+    its modal mass (kg) for a unit largest displacement: v^T M v with v = shape/scale."""
+    s = shape * scale
+    s = s / np.abs(s).max()
+    v = s / scale
+    return s, float(v @ M @ v)
+
+
+
 def cage_grid(p: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
     """n cage angles (rad) over one ball pass of each set: 2 pi k/(Nb n), k = 0..n-1."""
     return (2 * np.pi * np.arange(n) / (int(p[K.P_NB1]) * n),
@@ -305,6 +338,8 @@ def compute(model: Mapping[str, Any], settings: ModeSettings) -> xr.Dataset:
     fd, zeta = np.empty_like(freq), np.empty_like(freq)
     shapes = np.empty((n, n, n1, n2))
     q_eq = np.empty((n, n1, n2))
+    modal_mass = np.empty((n, n1, n2))
+    scale = coordinate_scale(p)
     mac_min = np.ones(n)
     asym, rigid_res = 0.0, 0.0
     prev: PointModes | None = None
@@ -320,11 +355,17 @@ def compute(model: Mapping[str, Any], settings: ModeSettings) -> xr.Dataset:
             sh = sh * np.sign(np.einsum("ij,ik,kj->j", prev.shapes, pm.system.M, sh))
         pm = PointModes(pm.q_eq, pm.system, pm.frequency[order], sh,
                         pm.damped_frequency[order], pm.damping_ratio[order])  # fmt: skip
-        if ref is None:
+        if ref is None:  # the reference signs: largest displacement positive
+            big = np.argmax(np.abs(pm.shapes * scale[:, None]), axis=0)
+            sign = np.sign(pm.shapes[big, np.arange(n)])
+            pm = PointModes(pm.q_eq, pm.system, pm.frequency, pm.shapes * sign,
+                            pm.damped_frequency, pm.damping_ratio)  # fmt: skip
             ref = pm
         freq[:, i, j], fd[:, i, j] = pm.frequency, pm.damped_frequency
         zeta[:, i, j] = pm.damping_ratio
-        shapes[:, :, i, j] = pm.shapes.T
+        for m in range(n):
+            shapes[m, :, i, j], modal_mass[m, i, j] = normalised(pm.shapes[:, m], scale,
+                                                                  pm.system.M)  # fmt: skip
         q_eq[:, i, j] = pm.q_eq
         asym = max(asym, pm.system.asymmetry)
         if not grounded:
@@ -344,22 +385,23 @@ def compute(model: Mapping[str, Any], settings: ModeSettings) -> xr.Dataset:
     # how finely the grid resolves a band: the largest change between neighbouring angles
     resolution = float(max(np.abs(np.diff(freq, axis=1)).max(initial=0.0),
                            np.abs(np.diff(freq, axis=2)).max(initial=0.0)))  # fmt: skip
-    return _dataset(model, settings, c1, c2, freq, fd, zeta, shapes, q_eq, kin, strain, names,
-                    ref, mac_min, asym, rigid_res, resolution, grounded)  # fmt: skip
+    change = (q_eq - q_eq[:, :1, :1]) * scale[:, None, None]
+    return _dataset(model, settings, c1, c2, freq, fd, zeta, shapes, modal_mass, change, scale,
+                    kin, strain, names, mac_min, asym, rigid_res, resolution, grounded)  # fmt: skip
 
 
-def _dataset(model, settings, c1, c2, freq, fd, zeta, shapes, q_eq, kin, strain, names, ref,
-             mac_min, asym, rigid_res, resolution, grounded) -> xr.Dataset:
+def _dataset(model, settings, c1, c2, freq, fd, zeta, shapes, modal_mass, change, scale, kin,
+             strain, names, mac_min, asym, rigid_res, resolution, grounded) -> xr.Dataset:
     grid = ("mode", "cage_angle_1", "cage_angle_2")
     hz = "Hz"
     ok = np.isfinite(zeta).all(axis=(1, 2))  # the free rigid-body mode has none
     zeta_mean = np.where(ok, np.where(ok[:, None, None], zeta, 0.0).mean(axis=(1, 2)), np.nan)
-    shape_units = "kg-1/2 (lengths), rad kg-1/2 m-1 (angles): unit modal mass"
     coords = {
         "mode": ("mode", np.arange(K.NDOF), {"units": "1", "long_name": "mode number (ascending "
                                              "natural frequency at cage angles 0; 0: rigid body)"}),
-        "coordinate": ("coordinate", np.array(K.COORDS), {"units": "1", "long_name":
-                                                          "generalised coordinate (eq 14)"}),
+        "coordinate": ("coordinate", np.arange(K.NDOF), {"units": "1", "long_name":
+                                                         "index of the generalised coordinate "
+                                                         "(eq 14)"}),
         "cage_angle_1": ("cage_angle_1", c1, {"units": "rad", "long_name": "cage angle of bearing "
                                               "set I within one ball pass (2 pi/Nb1)"}),
         "cage_angle_2": ("cage_angle_2", c2, {"units": "rad", "long_name": "cage angle of bearing "
@@ -372,14 +414,22 @@ def _dataset(model, settings, c1, c2, freq, fd, zeta, shapes, q_eq, kin, strain,
         "damping_ratio": (grid, zeta, {"units": "1", "long_name": "modal damping ratio, "
                                        "-Re(lambda)/|lambda|"}),
         "shape": (("mode", "coordinate", "cage_angle_1", "cage_angle_2"), shapes,
-                  {"units": shape_units, "long_name": "undamped mode shape"}),
-        "shape_reference": (("mode", "coordinate"), ref.shapes.T,
-                            {"units": shape_units, "long_name": "undamped mode shape at cage "
-                             "angles 0"}),
-        "q_static": (("coordinate", "cage_angle_1", "cage_angle_2"), q_eq,
-                     {"units": "m (lengths), rad (angles)", "long_name": "static equilibrium "
-                      "with the balls at the cage angles"}),
-        "coordinate_units": ("coordinate", np.array(COORDINATE_UNITS),
+                  {"units": "1", "long_name": "undamped mode shape: displacement of each "
+                   "coordinate (angles times coordinate_scale) over the largest"}),
+        "shape_reference": (("mode", "coordinate"), shapes[:, :, 0, 0],
+                            {"units": "1", "long_name": "undamped mode shape at cage angles 0 "
+                             "(as shape)"}),
+        "modal_mass": (grid, modal_mass, {"units": "kg", "long_name": "modal mass of the shape "
+                                          "with its largest displacement 1 m"}),
+        "coordinate_scale": ("coordinate", scale, {"units": "m", "long_name": "displacement "
+                             "along the line of action per unit coordinate: 1 m per m, the "
+                             "base radius per rad"}),
+        "static_change": (("coordinate", "cage_angle_1", "cage_angle_2"), change,
+                          {"units": "m", "long_name": "static equilibrium with the balls at the "
+                           "cage angles minus that at angles 0 (angles times coordinate_scale)"}),
+        "coordinate_name": ("coordinate", np.array(K.COORDS, dtype=object),
+                            {"units": "1", "long_name": "generalised coordinate (eq 14)"}),
+        "coordinate_units": ("coordinate", np.array(COORDINATE_UNITS, dtype=object),
                              {"units": "1", "long_name": "units of each coordinate"}),
         "frequency_min": ("mode", freq.min(axis=(1, 2)), {"units": hz, "long_name":
                                                           "lowest natural frequency over the "
@@ -405,8 +455,8 @@ def _dataset(model, settings, c1, c2, freq, fd, zeta, shapes, q_eq, kin, strain,
                                                "the shapes at neighbouring grid points"}),
     }  # fmt: skip
     attrs = {
-        "title": "modes of the gear-rotor-bearing system linearised at the static equilibrium",
-        "gearpipe_version": __version__,
+        **global_attrs("modes of the gear-rotor-bearing system linearised at the static "
+                       "equilibrium"),
         "config": yaml.safe_dump({"model": dict(model), "modes": vars(settings)}, sort_keys=False),
         "rigid_body_mode": "grounded by the speed controller" if grounded
         else "free (constant-torque driver): mode 0, frequency 0",

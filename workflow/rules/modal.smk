@@ -44,19 +44,32 @@ rule modal_campbell:
         "../scripts/modal_campbell.py"
 
 
-rule modal_figures:
-    """The mode shapes and the Campbell diagram (PNG and PDF)."""
+rule modal_mode_shapes:
+    """The mode shapes at cage angles 0 (PNG and PDF)."""
     input:
         modes="results/modal/modes.nc",
-        campbell="results/modal/campbell.nc",
-        settings=MODAL_SETTINGS,
-        code=code_inputs("gearpipe.views.modes.mode_shapes_files",
-                         "gearpipe.views.campbell.campbell_files"),
+        code=code_inputs("gearpipe.views.modes.mode_shapes_files"),
     output:
-        MODAL_FIGURES,
+        MODAL_FIGURES[0:2],
     params:
         version=VERSION,
     log:
-        "results/logs/modal/figures.log",
+        "results/logs/modal/mode_shapes.log",
     script:
-        "../scripts/modal_figures.py"
+        "../scripts/modal_mode_shapes.py"
+
+
+rule modal_campbell_diagram:
+    """The Campbell diagram with the crossings marked (PNG and PDF)."""
+    input:
+        campbell="results/modal/campbell.nc",
+        settings=MODAL_SETTINGS,
+        code=code_inputs("gearpipe.views.campbell.campbell_files"),
+    output:
+        MODAL_FIGURES[2:4],
+    params:
+        version=VERSION,
+    log:
+        "results/logs/modal/campbell_diagram.log",
+    script:
+        "../scripts/modal_campbell_diagram.py"

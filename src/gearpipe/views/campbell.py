@@ -41,7 +41,7 @@ def draw(ds: xr.Dataset, figure: Mapping[str, Any]) -> Figure:
         if f_lo <= mean <= f_hi:
             ax.text(n1[-1], mean, f" {m}", fontsize=6, va="center", ha="left", color="0.25")
     seen = set()
-    for li, label in enumerate(ds.line.values):
+    for li, label in enumerate(ds.line_name.values.astype(str)):
         exc, order = str(ds.line_excitation.values[li]), int(ds.line_order[li])
         text = None if (exc, order) in seen else f"${label}$".replace("f", "f_")
         ax.plot(n1, ds.line_frequency.values[li], color=COLOURS.get(exc, "k"),

@@ -13,7 +13,6 @@ from pathlib import Path
 
 import numpy as np
 import xarray as xr
-import yaml
 from matplotlib.figure import Figure
 
 from ..figures.style import WIDTH, save
@@ -22,21 +21,10 @@ _TEX = {"theta_d": r"$\theta_d$", "theta1": r"$\theta_1$", "theta2": r"$\theta_2
         "theta_l": r"$\theta_l$"}  # fmt: skip
 
 
-def _radii(ds: xr.Dataset) -> np.ndarray:
-    """1 for lengths; the base radius (m) for angles, from the model in the attributes."""
-    model = yaml.safe_load(ds.attrs["config"])["model"]
-    alpha = math.radians(model["pressure_angle_deg"])
-    rb1 = model["module"] * model["gear1"]["z"] * math.cos(alpha) / 2
-    rb2 = model["module"] * model["gear2"]["z"] * math.cos(alpha) / 2
-    names = [str(c) for c in ds.coordinate.values]
-    r = {"theta_d": rb1, "theta1": rb1, "theta2": rb2, "theta_l": rb2}
-    return np.array([r.get(n, 1.0) for n in names])
-
-
 def draw(ds: xr.Dataset) -> Figure:
     """The figure from a modes dataset (``results/modal/modes.nc``)."""
-    names = [str(c) for c in ds.coordinate.values]
-    shapes = ds.shape_reference.values * _radii(ds)[None, :]
+    names = [str(c) for c in ds.coordinate_name.values]
+    shapes = ds.shape_reference.values
     nmode = ds.sizes["mode"]
     ncol = 4
     nrow = math.ceil(nmode / ncol)
@@ -50,7 +38,6 @@ def draw(ds: xr.Dataset) -> Figure:
             ax.set_visible(False)
             continue
         v = shapes[m]
-        v = v / np.abs(v).max()
         ax.bar(x, v, color=np.where(torsional, "tab:red", "tab:blue"), width=0.75)
         ax.axhline(0.0, color="0.3", lw=0.5)
         lo, hi = float(ds.frequency_min[m]), float(ds.frequency_max[m])
