@@ -157,6 +157,35 @@ def test_free_vibration_of_the_full_model_matches_every_mode(base_p, q_eq):
     print("largest relative error", np.max(np.abs(errors)))
 
 
+def test_free_decay_of_the_damped_full_model_gives_damped_frequency_and_ratio(base_p, q_eq):
+    """The damped compiled model (no eccentricity or TE fluctuation, cages at 0) started
+    along each undamped mode: its modal coordinate phi^T M (q - q_eq) is fitted by
+    A exp(-zeta w_n t) cos(w_d t + phase) over 8 periods; w_d and zeta agree with the
+    state-space eigenvalues within 0.5 % and 2 % (damping is not proportional, so the
+    start excites the other modes a little: this bounds that as well)."""
+    from scipy.optimize import curve_fit
+
+    pm = modal.point_modes(base_p, 0.0, 0.0, q_eq)
+    p = with_values(at_cage_angles(base_p, 0.0, 0.0), wc1=0.0, wc2=0.0)
+    M = pm.system.M
+    for m in range(1, K.NDOF):
+        f, shape = pm.frequency[m], pm.shapes[:, m]
+        dt = min(2e-5, 1 / (f * 100))
+        t_end = round(8 / (f * dt)) * dt
+        s0 = np.concatenate([q_eq + 1e-9 / np.abs(shape).max() * shape, np.zeros(K.NDOF)])
+        t, states = rk4(s0, p, Grid.from_solver(dt, t_end, 0.0, 1), guard=1.0, progress=False)
+        eta = (states[:, : K.NDOF] - q_eq) @ M @ shape
+
+        def decay(t, a, z, fd, ph, f=f):
+            return a * np.exp(-z * 2 * np.pi * f * t) * np.cos(2 * np.pi * fd * t + ph)
+
+        (_, z, fd, _), _ = curve_fit(decay, t, eta, p0=[eta[0], pm.damping_ratio[m],
+                                                          pm.damped_frequency[m], 0.0])  # fmt: skip
+        sigma, wd = z * 2 * np.pi * f, 2 * np.pi * fd
+        assert fd == pytest.approx(pm.damped_frequency[m], rel=5e-3), m
+        assert sigma / np.hypot(sigma, wd) == pytest.approx(pm.damping_ratio[m], rel=2e-2), m
+
+
 def test_the_free_rigid_body_mode_is_mode_zero_and_changes_no_deflection(small, base_p):
     assert np.all(small.natural_frequency.values[0] == 0.0)
     assert str(small.mode_name.values[0]) == modal.RIGID_NAME
