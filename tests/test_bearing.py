@@ -15,9 +15,7 @@ KB, GAMMA0, NB = 13e9, 2e-7, 14
 
 
 def kernel_force(xb: float, yb: float, phase: float, nb: int = NB, gamma0: float = GAMMA0):
-    a = 2 * math.pi / nb
-    return K.bearing_force(xb, yb, math.cos(phase), math.sin(phase), nb, math.cos(a),
-                           math.sin(a), KB, gamma0)  # fmt: skip
+    return K.bearing_force(xb, yb, math.cos(phase), math.sin(phase), nb, KB, gamma0)
 
 
 @pytest.mark.parametrize("angle", np.linspace(0, 2 * np.pi, 7))

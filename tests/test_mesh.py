@@ -248,7 +248,7 @@ def _pair_maxima(p: np.ndarray, delta0: float, dt: float, n_steps: int) -> np.nd
             if stage > 0:
                 z += (0.5 if stage < 3 else 1.0) * dt * k[stage - 1]
             q[K.I_TH1], q[K.I_TH2], v[K.I_TH1], v[K.I_TH2] = z[0], z[1], z[2], z[3]
-            f, _, d1, d2, _, _ = K._mesh(0.0, q, v, z[0], 1.0, 0.0, 1.0, 0.0, p)
+            f, _, d1, d2, _, _ = K._mesh(q, v, z[0], 1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, p)
             k[stage, 0], k[stage, 1] = z[2], z[3]
             k[stage, 2], k[stage, 3] = -f * d1 / p[K.P_J1], -f * d2 / p[K.P_J2]
         y += dt / 6.0 * (k[0] + 2.0 * (k[1] + k[2]) + k[3])

@@ -53,6 +53,8 @@ def _count(v: Any) -> str | None:
 def _balls(v: Any) -> str | None:
     # one ball, or two opposite ones, leave the directions normal to them unsupported
     why = "equally spaced balls carry a radial load in every direction only for Nb >= 3"
+    if v > 48:  # kernel.NB_MAX: the size of the kernel's table of ball pitch angles
+        return "must be at most 48 (the kernel's table of ball pitch angles, kernel.NB_MAX)"
     return None if v >= 3 else why
 
 

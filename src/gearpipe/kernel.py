@@ -5,8 +5,8 @@ arguments: the state ``s`` (32 floats: the 16 coordinates of eq 14, then their v
 and the packed parameter array ``p`` whose layout is defined here (``P_*`` indices), so
 that numba's on-disk cache can never hold a kernel compiled against another layout.
 
-Equations of motion (Lagrange, see ``docs/model.md``): with phi1 = w1 t + theta1 and
-phi2 = w2 t + theta2 the gear mass centres are at
+Equations of motion (Lagrange, see ``docs/model.md``): with phi1 = w1 tau + theta1 and
+phi2 = w2 tau + theta2 the gear mass centres are at
 
     G1 = (x1 + rho1 cos phi1, y1 - rho1 sin phi1),  G2 = (x2 + rho2 cos phi2, y2 + rho2 sin phi2)
 
@@ -20,12 +20,19 @@ F_m = k_m delta + c_m d(delta)/dt, and its generalised force is -F_m d(delta)/dq
 options (off by default, ``docs/model.md``, "Mesh options"): k_m may be a rectangular wave
 in the mesh position z1 phi1/2 pi (:func:`mesh_stiffness`), and a backlash puts a dead zone
 -backlash <= delta <= 0 where the teeth are apart (:func:`mesh_force`). Ball j of a
-bearing sits at phi_j = w_cage t + 2 pi (j-1)/Nb and pushes with kb max(delta_j, 0)^1.5,
+bearing sits at phi_j = w_cage tau + 2 pi (j-1)/Nb and pushes with kb max(delta_j, 0)^1.5,
 delta_j = xb cos phi_j + yb sin phi_j - gamma0 (eq 10-13), restoring.
 
-Driver torque (``docs/model.md``, "Driver"): T_d(t) = Td - kp theta_d' - ki theta_d, a PI
-speed controller (the speed error is -theta_d', its integral -theta_d); kp = ki = 0 is the
-paper's constant torque and leaves T_d = Td exactly.
+Reference rotation (``docs/model.md``, "Run-up"): every phase of the model is w_k tau(t)
+with the reference time tau of :func:`reference_time`; tau = t (constant speed, the paper)
+unless a speed ramp is configured. With a ramp the reference accelerates,
+w_k tau'' = alpha_k, and each angle's acceleration loses alpha_k (the inertial torque of the
+accelerating reference: the column of the mass matrix of that angle times alpha_k).
+
+Driver torque (``docs/model.md``, "Driver"): T_d(t) = Td + Jr alpha_1 - kp theta_d'
+- ki theta_d, a PI speed controller (the speed error is -theta_d', its integral -theta_d)
+with the feed-forward torque Jr alpha_1 of the accelerating rigid chain (zero at constant
+speed); kp = ki = 0 is the paper's constant torque and leaves T_d = Td exactly.
 """
 
 from __future__ import annotations
@@ -54,29 +61,30 @@ PARAM_NAMES = (
     "ks1", "cs1", "kt1", "ct1", "a1", "b1",      # shaft I: N/m, N s/m, N m/rad, N m s/rad, -, -
     "ks2", "cs2", "kt2", "ct2", "a2", "b2",      # shaft II
     "mb1", "cb1", "mb2", "cb2",                  # bearing masses (kg), damping (N s/m), set I, II
-    "kb1", "gam1", "nb1", "wc1", "cd1", "sd1",   # set I: Hertz, clearance, balls, cage speed,
-    "kb2", "gam2", "nb2", "wc2", "cd2", "sd2",   #   cos/sin of the ball pitch 2 pi/Nb; set II
+    "kb1", "gam1", "nb1", "wc1",                 # set I: Hertz (N/m^1.5), clearance (m),
+    "kb2", "gam2", "nb2", "wc2",                 #   balls (-), cage speed (rad/s); set II
     "km", "cm", "em", "er", "we", "phie",        # mesh (N/m, N s/m, m, m, rad/s, rad)
     "Td", "Tl", "g",                             # torques (N m), gravity (m/s^2)
     "kp", "ki",                                  # driver PI gains (N m s/rad, N m/rad)
     "tvms", "kms", "kmd", "duty", "z1", "bl",    # mesh options: TVMS flag (0 none, 1
     #   rectangular), single/double-contact stiffness (N/m), double-contact fraction of a
     #   mesh period (-), teeth of gear 1 (-), total backlash along the line of action (m)
+    "rt0", "rdur", "rgain", "Jr",                # speed ramp (reference_time): start (s),
+    #   duration (s), speed gain n_end/n1 - 1 (-; 0: constant speed); rigid-chain inertia at
+    #   the driver (kg m^2) of the feed-forward torque
 )  # fmt: skip
 NPARAM = len(PARAM_NAMES)
 (
     P_JD, P_JL, P_M1, P_J1, P_RHO1, P_M2, P_J2, P_RHO2, P_RB1, P_RB2, P_W1, P_W2,
     P_KS1, P_CS1, P_KT1, P_CT1, P_A1, P_B1, P_KS2, P_CS2, P_KT2, P_CT2, P_A2, P_B2,
     P_MB1, P_CB1, P_MB2, P_CB2,
-    P_KB1, P_GAM1, P_NB1, P_WC1, P_CD1, P_SD1, P_KB2, P_GAM2, P_NB2, P_WC2, P_CD2, P_SD2,
+    P_KB1, P_GAM1, P_NB1, P_WC1, P_KB2, P_GAM2, P_NB2, P_WC2,
     P_KM, P_CM, P_EM, P_ER, P_WE, P_PHIE, P_TD, P_TL, P_G, P_KP, P_KI,
-    P_TVMS, P_KMS, P_KMD, P_DUTY, P_Z1, P_BL,
+    P_TVMS, P_KMS, P_KMD, P_DUTY, P_Z1, P_BL, P_RT0, P_RDUR, P_RGAIN, P_JR,
 ) = range(NPARAM)  # fmt: skip
 #: set II's entries mirror set I's, so the kernel reaches them as set I + _SET2
 _SET2 = P_KB2 - P_KB1
-assert (P_GAM2, P_NB2, P_WC2, P_CD2, P_SD2) == tuple(
-    i + _SET2 for i in (P_GAM1, P_NB1, P_WC1, P_CD1, P_SD1)
-)
+assert (P_GAM2, P_NB2, P_WC2) == tuple(i + _SET2 for i in (P_GAM1, P_NB1, P_WC1))
 assert P_CB1 == P_MB1 + 1 and P_CB2 == P_MB2 + 1
 
 #: auxiliary outputs of :func:`forces`: mesh force and the ball forces on each inner ring (N)
@@ -87,29 +95,86 @@ FORCE_NAMES = ("Fm", "Fx1", "Fy1", "Fx2", "Fy2", "Fx3", "Fy3", "Fx4", "Fy4", "de
 NFORCE = len(FORCE_NAMES)
 _INV_2PI = 1.0 / (2.0 * math.pi)
 
+#: most balls a bearing may have (``checks``): the size of the pitch table below
+NB_MAX = 48
+#: cos/sin of the ball pitch angles 2 pi j/Nb, row Nb (each entry rounded once, no
+#: recurrence); a compile-time constant of the kernel
+PITCH_COS = np.zeros((NB_MAX + 1, NB_MAX))
+PITCH_SIN = np.zeros((NB_MAX + 1, NB_MAX))
+for _nb in range(1, NB_MAX + 1):
+    for _j in range(_nb):
+        PITCH_COS[_nb, _j] = math.cos(2.0 * math.pi * _j / _nb)
+        PITCH_SIN[_nb, _j] = math.sin(2.0 * math.pi * _j / _nb)
+
 
 @njit(cache=True, inline="always")
 def bearing_force(
-    xb: float, yb: float, c0: float, s0: float, nb: int, cd: float, sd: float, kb: float,
-    gamma0: float,
+    xb: float, yb: float, c0: float, s0: float, nb: int, kb: float, gamma0: float
 ) -> tuple[float, float]:  # fmt: skip
     """Ball forces on the inner ring (N) at displacement (xb, yb) (m), eq 10-13.
 
-    ``c0, s0`` are cos/sin of the cage angle of ball 1, ``cd, sd`` of the pitch 2 pi/Nb;
-    ball angles advance by angle addition (no per-ball trigonometry). Returns (Fx, Fy).
+    ``c0, s0`` are cos/sin of the cage angle of ball 1. Ball j sits at the cage angle plus
+    the pitch angle 2 pi j/Nb, so in the cage frame (u, w) = R(-cage) (xb, yb) its
+    deflection is u cos(2 pi j/Nb) + w sin(2 pi j/Nb) - gamma0 with tabulated pitch
+    phasors (``PITCH_COS``, ``PITCH_SIN``): no per-ball trigonometry and no recurrence, so
+    the balls are independent of each other. The force is summed in the cage frame and
+    rotated back. Returns (Fx, Fy).
     """
-    fx = 0.0
-    fy = 0.0
-    c = c0
-    s = s0
-    for _ in range(nb):
-        d = xb * c + yb * s - gamma0
+    u = xb * c0 + yb * s0
+    w = yb * c0 - xb * s0
+    fu = 0.0
+    fw = 0.0
+    for j in range(nb):
+        c = PITCH_COS[nb, j]
+        s = PITCH_SIN[nb, j]
+        d = u * c + w * s - gamma0
         if d > 0.0:
             f = kb * d * math.sqrt(d)
-            fx -= f * c
-            fy -= f * s
-        c, s = c * cd - s * sd, s * cd + c * sd
-    return fx, fy
+            fu -= f * c
+            fw -= f * s
+    return fu * c0 - fw * s0, fu * s0 + fw * c0
+
+
+@njit(cache=True, inline="always")
+def reference_time(t: float, p: np.ndarray) -> tuple[float, float, float]:
+    """Reference time tau (s) at time t (s) and its derivatives tau' (-), tau'' (1/s).
+
+    Every phase of the model follows the reference rotation w_k tau(t) (gear k: w_k the
+    configured speed): tau = t at constant speed (``rgain = 0``, the paper). A linear speed
+    ramp from n1 to (1 + rgain) n1 between t0 = ``rt0`` and t0 + T (T = ``rdur``) has
+    tau' = 1 before t0, 1 + rgain (t - t0)/T during the ramp, 1 + rgain after it, so
+
+        tau = t                                   t <= t0
+        tau = t + rgain (t - t0)^2 / (2 T)        t0 < t < t0 + T
+        tau = t + rgain (t - t0 - T/2)            t >= t0 + T.
+    """
+    r = p[P_RGAIN]
+    if r == 0.0:
+        return t, 1.0, 0.0
+    t0 = p[P_RT0]
+    dur = p[P_RDUR]
+    if t <= t0:
+        return t, 1.0, 0.0
+    u = t - t0
+    if u < dur:
+        a = r / dur
+        return t + 0.5 * a * u * u, 1.0 + a * u, a
+    return t + r * (u - 0.5 * dur), 1.0 + r, 0.0
+
+
+@njit(cache=True, inline="always")
+def clock(t: float, p: np.ndarray) -> tuple[float, float, float, float, float, float, float,
+                                            float, float]:  # fmt: skip
+    """Everything of the right-hand side that depends on time alone, at time t (s):
+    (tau, tau', tau'') of :func:`reference_time`, cos/sin of the cage angles w_cage tau of
+    sets I and II, and sin/cos of the transmission-error phase w_e tau + phi_e (eq 5).
+    RK4 evaluates it once per distinct time (twice per step)."""
+    tau, dtau, ddtau = reference_time(t, p)
+    ph1 = p[P_WC1] * tau
+    ph2 = p[P_WC2] * tau
+    phe = p[P_WE] * tau + p[P_PHIE]
+    return (tau, dtau, ddtau, math.cos(ph1), math.sin(ph1), math.cos(ph2), math.sin(ph2),
+            math.sin(phe), math.cos(phe))  # fmt: skip
 
 
 @njit(cache=True, inline="always")
@@ -150,22 +215,23 @@ def mesh_force(
 
 @njit(cache=True, inline="always")
 def _mesh(
-    t: float, q: np.ndarray, v: np.ndarray, phi1: float, c1: float, s1: float, c2: float,
-    s2: float, p: np.ndarray,
+    q: np.ndarray, v: np.ndarray, phi1: float, c1: float, s1: float, c2: float, s2: float,
+    wr1: float, wr2: float, dtau: float, se: float, ce: float, p: np.ndarray,
 ) -> tuple[float, float, float, float, float, float]:  # fmt: skip
     """Mesh force F_m (N, :func:`mesh_force` with the stiffness of :func:`mesh_stiffness`),
     deflection delta (m, eq 3), d(delta)/d(theta1), d(delta)/d(theta2) (m), the stiffness
-    (N/m) and the contact state; phi1 = w1 t + theta1, c1, s1, c2, s2: cos/sin of phi1, phi2."""
-    w1, w2, rho1, rho2 = p[P_W1], p[P_W2], p[P_RHO1], p[P_RHO2]
+    (N/m) and the contact state; phi1 = w1 tau + theta1, c1, s1, c2, s2: cos/sin of phi1,
+    phi2; wr1, wr2: reference speeds w1 tau', w2 tau' (rad/s); se, ce: sin/cos of the
+    transmission-error phase w_e tau + phi_e (:func:`clock`)."""
+    rho1, rho2 = p[P_RHO1], p[P_RHO2]
     rb1, rb2 = p[P_RB1], p[P_RB2]
-    phe = p[P_WE] * t + p[P_PHIE]
-    e = p[P_EM] + p[P_ER] * math.sin(phe)  # static transmission error (eq 5)
-    de = p[P_ER] * p[P_WE] * math.cos(phe)
+    e = p[P_EM] + p[P_ER] * se  # static transmission error (eq 5)
+    de = p[P_ER] * p[P_WE] * dtau * ce
     d_th1 = rb1 - rho1 * c1
     d_th2 = -rb2 - rho2 * c2
     delta = q[I_Y1] - q[I_Y2] + rb1 * q[I_TH1] - rb2 * q[I_TH2] - rho1 * s1 - rho2 * s2 - e
     ddelta = v[I_Y1] - v[I_Y2] + d_th1 * v[I_TH1] + d_th2 * v[I_TH2]
-    ddelta += -rho1 * c1 * w1 - rho2 * c2 * w2 - de
+    ddelta += -rho1 * c1 * wr1 - rho2 * c2 * wr2 - de
     k = mesh_stiffness(phi1, p)
     fm, contact = mesh_force(delta, ddelta, k, p[P_CM], p[P_BL])
     return fm, delta, d_th1, d_th2, k, contact
@@ -174,6 +240,16 @@ def _mesh(
 @njit(cache=True)
 def rhs(t: float, s: np.ndarray, p: np.ndarray, out: np.ndarray) -> None:
     """ds/dt of the 32-state system at time t (s); writes into ``out``."""
+    rhs_clocked(s, p, clock(t, p), out)
+
+
+@njit(cache=True, inline="always")
+def rhs_clocked(
+    s: np.ndarray, p: np.ndarray,
+    ck: tuple[float, float, float, float, float, float, float, float, float], out: np.ndarray,
+) -> None:  # fmt: skip
+    """ds/dt of the 32-state system at the time whose :func:`clock` is ``ck``."""
+    tau, dtau, ddtau, cc1, sc1, cc2, sc2, se, ce = ck
     q = s[:NDOF]
     v = s[NDOF:]
     for i in range(NDOF):
@@ -182,15 +258,17 @@ def rhs(t: float, s: np.ndarray, p: np.ndarray, out: np.ndarray) -> None:
 
     w1 = p[P_W1]
     w2 = p[P_W2]
+    wr1 = w1 * dtau  # reference speeds (rad/s): w1, w2 at constant speed
+    wr2 = w2 * dtau
     # gear angles (eq 1) and eccentric offsets (eq 2)
-    phi1 = w1 * t + q[I_TH1]
-    phi2 = w2 * t + q[I_TH2]
+    phi1 = w1 * tau + q[I_TH1]
+    phi2 = w2 * tau + q[I_TH2]
     c1 = math.cos(phi1)
     s1 = math.sin(phi1)
     c2 = math.cos(phi2)
     s2 = math.sin(phi2)
-    om1 = w1 + v[I_TH1]
-    om2 = w2 + v[I_TH2]
+    om1 = wr1 + v[I_TH1]
+    om2 = wr2 + v[I_TH2]
     rho1 = p[P_RHO1]
     rho2 = p[P_RHO2]
     m1 = p[P_M1]
@@ -198,7 +276,7 @@ def rhs(t: float, s: np.ndarray, p: np.ndarray, out: np.ndarray) -> None:
     g = p[P_G]
 
     # mesh (eq 3-5)
-    fm, _, d_th1, d_th2, _, _ = _mesh(t, q, v, phi1, c1, s1, c2, s2, p)
+    fm, _, d_th1, d_th2, _, _ = _mesh(q, v, phi1, c1, s1, c2, s2, wr1, wr2, dtau, se, ce, p)
 
     # shafts: bending relative to the bearing chord, torsion to driver / load
     a1 = p[P_A1]
@@ -220,10 +298,15 @@ def rhs(t: float, s: np.ndarray, p: np.ndarray, out: np.ndarray) -> None:
     tq1 = p[P_KT1] * (q[I_THD] - q[I_TH1]) + p[P_CT1] * (v[I_THD] - v[I_TH1])
     tq2 = p[P_KT2] * (q[I_TH2] - q[I_THL]) + p[P_CT2] * (v[I_TH2] - v[I_THL])
 
-    # torsion of driver (torque of the driver model) and load
-    td = p[P_TD] - p[P_KP] * v[I_THD] - p[P_KI] * q[I_THD]
-    acc[I_THD] = (td - tq1) / p[P_JD]
-    acc[I_THL] = (tq2 - p[P_TL]) / p[P_JL]
+    # accelerations of the reference rotation (rad/s^2; zero at constant speed): each angle
+    # loses its own, the inertial torque of the accelerating reference (docs/model.md)
+    al1 = w1 * ddtau
+    al2 = w2 * ddtau
+
+    # torsion of driver (torque of the driver model, feed-forward Jr al1) and load
+    td = p[P_TD] + p[P_JR] * al1 - p[P_KP] * v[I_THD] - p[P_KI] * q[I_THD]
+    acc[I_THD] = (td - tq1) / p[P_JD] - al1
+    acc[I_THL] = (tq2 - p[P_TL]) / p[P_JL] - al2
 
     # gear 1: generalised forces, then the coupled 3x3 mass block solved in closed form.
     # d(G1)/d(phi1) = (ga, gb) = (-rho1 sin, -rho1 cos); centripetal m rho om^2 along the offset
@@ -233,7 +316,7 @@ def rhs(t: float, s: np.ndarray, p: np.ndarray, out: np.ndarray) -> None:
     fy = -fsy1 - fm - m1 * g - m1 * rho1 * s1 * om1 * om1
     ft = tq1 - fm * d_th1 + m1 * g * rho1 * c1
     tdd = (ft - ga * fx - gb * fy) / p[P_J1]
-    acc[I_TH1] = tdd
+    acc[I_TH1] = tdd - al1
     acc[I_X1] = fx / m1 - ga * tdd
     acc[I_Y1] = fy / m1 - gb * tdd
 
@@ -244,20 +327,16 @@ def rhs(t: float, s: np.ndarray, p: np.ndarray, out: np.ndarray) -> None:
     fy = -fsy2 + fm - m2 * g + m2 * rho2 * s2 * om2 * om2
     ft = -tq2 - fm * d_th2 - m2 * g * rho2 * c2
     tdd = (ft - ga * fx - gb * fy) / p[P_J2]
-    acc[I_TH2] = tdd
+    acc[I_TH2] = tdd - al2
     acc[I_X2] = fx / m2 - ga * tdd
     acc[I_Y2] = fy / m2 - gb * tdd
 
     # bearings: shaft reaction + ball forces + damping to the fixed outer ring + gravity;
-    # the two bearings of a shaft share the cage angle w_cage t
-    ph = p[P_WC1] * t
-    cc, sc = math.cos(ph), math.sin(ph)
-    _bearing(q, v, acc, I_XB1, a1 * fsx1, a1 * fsy1, cc, sc, p, P_MB1, g)
-    _bearing(q, v, acc, I_XB2, b1 * fsx1, b1 * fsy1, cc, sc, p, P_MB1, g)
-    ph = p[P_WC2] * t
-    cc, sc = math.cos(ph), math.sin(ph)
-    _bearing(q, v, acc, I_XB3, a2 * fsx2, a2 * fsy2, cc, sc, p, P_MB2, g)
-    _bearing(q, v, acc, I_XB4, b2 * fsx2, b2 * fsy2, cc, sc, p, P_MB2, g)
+    # the two bearings of a shaft share the cage angle w_cage tau
+    _bearing(q, v, acc, I_XB1, a1 * fsx1, a1 * fsy1, cc1, sc1, p, P_MB1, g)
+    _bearing(q, v, acc, I_XB2, b1 * fsx1, b1 * fsy1, cc1, sc1, p, P_MB1, g)
+    _bearing(q, v, acc, I_XB3, a2 * fsx2, a2 * fsy2, cc2, sc2, p, P_MB2, g)
+    _bearing(q, v, acc, I_XB4, b2 * fsx2, b2 * fsy2, cc2, sc2, p, P_MB2, g)
 
 
 @njit(cache=True, inline="always")
@@ -269,8 +348,8 @@ def _bearing(
     (N), ball forces, damping to ground; ``base`` = P_MB1 or P_MB2 selects the set."""
     mb, cb = p[base], p[base + 1]  # the layout keeps mb, cb of a set together
     off = 0 if base == P_MB1 else _SET2
-    bx, by = bearing_force(q[ix], q[ix + 1], c0, s0, int(p[P_NB1 + off]), p[P_CD1 + off],
-                           p[P_SD1 + off], p[P_KB1 + off], p[P_GAM1 + off])  # fmt: skip
+    bx, by = bearing_force(q[ix], q[ix + 1], c0, s0, int(p[P_NB1 + off]), p[P_KB1 + off],
+                           p[P_GAM1 + off])  # fmt: skip
     acc[ix] = (shaft_x + bx - cb * v[ix]) / mb
     acc[ix + 1] = (shaft_y + by - cb * v[ix + 1]) / mb - g
 
@@ -280,7 +359,8 @@ def rk4_steps(
     s: np.ndarray, i0: int, n_steps: int, dt: float, p: np.ndarray, q_ref: np.ndarray,
     u: np.ndarray, w: np.ndarray, inv_limit: np.ndarray, save_every: int, out: np.ndarray,
 ) -> int:  # fmt: skip
-    """Advance ``s`` in place by ``n_steps`` classical RK4 steps from t = i0 dt.
+    """Advance ``s`` in place by ``n_steps`` classical RK4 steps from t = i0 dt (k4 of
+    step i at t = (i0 + i + 1) dt, the time of the next step's k1).
 
     Stores the state after every ``save_every``-th step in consecutive rows of ``out``
     (pass ``save_every = 0`` to store nothing). After each step the deviation
@@ -300,18 +380,22 @@ def rk4_steps(
     h2 = 0.5 * dt
     h6 = dt / 6.0
     row = 0
+    ck0 = clock(i0 * dt, p)
     for i in range(n_steps):
         t = (i0 + i) * dt
-        rhs(t, s, p, k1)
+        ckh = clock(t + h2, p)  # the midpoint's time terms serve k2 and k3,
+        ck1 = clock((i0 + i + 1) * dt, p)  # the end's serve k4 and the next step's k1
+        rhs_clocked(s, p, ck0, k1)
         for j in range(NSTATE):
             tmp[j] = s[j] + h2 * k1[j]
-        rhs(t + h2, tmp, p, k2)
+        rhs_clocked(tmp, p, ckh, k2)
         for j in range(NSTATE):
             tmp[j] = s[j] + h2 * k2[j]
-        rhs(t + h2, tmp, p, k3)
+        rhs_clocked(tmp, p, ckh, k3)
         for j in range(NSTATE):
             tmp[j] = s[j] + dt * k3[j]
-        rhs(t + dt, tmp, p, k4)
+        rhs_clocked(tmp, p, ck1, k4)
+        ck0 = ck1
         for j in range(NSTATE):
             s[j] += h6 * (k1[j] + 2.0 * (k2[j] + k3[j]) + k4[j])
         if deviation_exceeded(s, q_ref, u, w, inv_limit):
@@ -353,20 +437,23 @@ def forces(times: np.ndarray, states: np.ndarray, p: np.ndarray) -> np.ndarray:
         t = times[k]
         q = states[k, :NDOF]
         v = states[k, NDOF:]
-        phi1 = p[P_W1] * t + q[I_TH1]
-        phi2 = p[P_W2] * t + q[I_TH2]
-        fm, delta, _, _, km_t, contact = _mesh(t, q, v, phi1, math.cos(phi1), math.sin(phi1),
-                                               math.cos(phi2), math.sin(phi2), p)  # fmt: skip
+        tau, dtau, _, cc1, sc1, cc2, sc2, se, ce = clock(t, p)
+        phi1 = p[P_W1] * tau + q[I_TH1]
+        phi2 = p[P_W2] * tau + q[I_TH2]
+        fm, delta, _, _, km_t, contact = _mesh(q, v, phi1, math.cos(phi1), math.sin(phi1),
+                                               math.cos(phi2), math.sin(phi2),
+                                               p[P_W1] * dtau, p[P_W2] * dtau, dtau, se, ce,
+                                               p)  # fmt: skip
         res[k, 0] = fm
         res[k, 9] = delta
         res[k, 10] = km_t
         res[k, 11] = contact
         for ib in range(4):
             off = 0 if ib < 2 else _SET2
-            ph = p[P_WC1 + off] * t
-            fx, fy = bearing_force(q[I_XB1 + 2 * ib], q[I_YB1 + 2 * ib], math.cos(ph),
-                                   math.sin(ph), int(p[P_NB1 + off]), p[P_CD1 + off],
-                                   p[P_SD1 + off], p[P_KB1 + off], p[P_GAM1 + off])  # fmt: skip
+            c0, s0 = (cc1, sc1) if ib < 2 else (cc2, sc2)
+            fx, fy = bearing_force(q[I_XB1 + 2 * ib], q[I_YB1 + 2 * ib], c0, s0,
+                                   int(p[P_NB1 + off]), p[P_KB1 + off],
+                                   p[P_GAM1 + off])  # fmt: skip
             res[k, 1 + 2 * ib] = fx
             res[k, 2 + 2 * ib] = fy
     return res

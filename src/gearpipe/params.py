@@ -57,6 +57,9 @@ class Derived:
     #   (N/m); km when model.mesh.tvms = none
     km_double: float  # rectangular TVMS: double-contact stiffness r km_single (N/m); km when
     #   model.mesh.tvms = none
+    ramp_gain: float = 0.0  # run-up: n1_end/n1 - 1 (-); 0: constant speed
+    ramp_start: float = 0.0  # run-up: start of the speed ramp (s)
+    ramp_duration: float = 0.0  # run-up: length of the speed ramp (s); 0: constant speed
 
     def as_dict(self) -> dict[str, float]:
         return asdict(self)
@@ -178,6 +181,30 @@ def driver_gains(model: Mapping[str, Any], j_rigid: float) -> tuple[float, float
     return 2 * float(drv["damping_ratio"]) * wc * j_rigid, wc * wc * j_rigid
 
 
+def speed_ramp(model: Mapping[str, Any]) -> tuple[float, float, float]:
+    """(gain n1_end/n1 - 1, start (s), duration (s)) of the driver's set-point ramp
+    (``model.driver.n1_end``, ``ramp_start``, ``ramp_duration``); (0, 0, 0) at constant
+    speed. A ramp needs the speed-controlled driver (docs/model.md, "Run-up")."""
+    drv = model.get("driver") or CONSTANT_TORQUE
+    n_end = drv.get("n1_end")
+    if n_end is None:
+        return 0.0, 0.0, 0.0
+    kind = str(getattr(drv["kind"], "value", drv["kind"]))
+    if kind != "speed_control":
+        raise ConfigError(f"model.driver.n1_end={n_end!r}: a speed ramp needs "
+                          "model/driver=speed_control (the set point it ramps)")  # fmt: skip
+    if not (math.isfinite(float(n_end)) and n_end > 0):
+        raise ConfigError(f"model.driver.n1_end={n_end!r}: must be a positive finite number "
+                          "(r/min)")  # fmt: skip
+    t0, dur = drv.get("ramp_start", 0.0), drv.get("ramp_duration")
+    if not (math.isfinite(float(t0)) and t0 >= 0):
+        raise ConfigError(f"model.driver.ramp_start={t0!r}: must be a finite number >= 0 (s)")
+    if dur is None or not (math.isfinite(float(dur)) and dur > 0):
+        raise ConfigError(f"model.driver.ramp_duration={dur!r}: must be a positive finite "
+                          "number (s) when n1_end is set")  # fmt: skip
+    return float(n_end) / float(model["n1"]) - 1.0, float(t0), float(dur)
+
+
 def derive(model: Mapping[str, Any], check: bool = True) -> Derived:
     """Derived quantities of a model configuration (see :class:`Derived`)."""
     if check:
@@ -202,6 +229,7 @@ def derive(model: Mapping[str, Any], check: bool = True) -> Derived:
     j_rigid = jd + g1["J"] + (g2["J"] + jl) * (rb1 / rb2) ** 2
     kp, ki = driver_gains(model, j_rigid)
     km_single, km_double = mesh_levels(model)
+    ramp_gain, ramp_start, ramp_duration = speed_ramp(model)
     return Derived(
         rb1=rb1,
         rb2=rb2,
@@ -231,6 +259,9 @@ def derive(model: Mapping[str, Any], check: bool = True) -> Derived:
         contact_ratio=_contact_ratio(model),
         km_single=km_single,
         km_double=km_double,
+        ramp_gain=ramp_gain,
+        ramp_start=ramp_start,
+        ramp_duration=ramp_duration,
     )
 
 
@@ -252,15 +283,14 @@ def pack(model: Mapping[str, Any]) -> np.ndarray:
         "a2": s2["xi_first"], "b2": s2["xi_second"],
         "mb1": b1["mb"], "cb1": d.cb1, "mb2": b2["mb"], "cb2": d.cb2,
         "kb1": b1["kb"], "gam1": b1["gamma0"], "nb1": b1["Nb"], "wc1": d.wc1,
-        "cd1": math.cos(2 * math.pi / b1["Nb"]), "sd1": math.sin(2 * math.pi / b1["Nb"]),
         "kb2": b2["kb"], "gam2": b2["gamma0"], "nb2": b2["Nb"], "wc2": d.wc2,
-        "cd2": math.cos(2 * math.pi / b2["Nb"]), "sd2": math.sin(2 * math.pi / b2["Nb"]),
         "km": mesh["km"], "cm": d.cm, "em": mesh["e_m"], "er": mesh["e_r"],
         "we": d.we, "phie": mesh["phi_e"],
         "Td": model["Td"], "Tl": d.Tl, "g": model["g"], "kp": d.kp, "ki": d.ki,
         "tvms": 0.0 if mesh_options(model)["tvms"] == "none" else 1.0,
         "kms": d.km_single, "kmd": d.km_double, "duty": d.contact_ratio - 1, "z1": g1["z"],
         "bl": mesh_options(model)["backlash"],
+        "rt0": d.ramp_start, "rdur": d.ramp_duration, "rgain": d.ramp_gain, "Jr": d.J_rigid,
     }  # fmt: skip
     missing = set(K.PARAM_NAMES) ^ set(values)
     assert not missing, f"packed layout and values disagree on {sorted(missing)}"
