@@ -140,13 +140,16 @@ def reference_time(t: float, p: np.ndarray) -> tuple[float, float, float]:
     """Reference time tau (s) at time t (s) and its derivatives tau' (-), tau'' (1/s).
 
     Every phase of the model follows the reference rotation w_k tau(t) (gear k: w_k the
-    configured speed): tau = t at constant speed (``rgain = 0``, the paper). A linear speed
-    ramp from n1 to (1 + rgain) n1 between t0 = ``rt0`` and t0 + T (T = ``rdur``) has
-    tau' = 1 before t0, 1 + rgain (t - t0)/T during the ramp, 1 + rgain after it, so
+    configured speed): tau = t at constant speed (``rgain = 0``, the paper). A run-up from
+    n1 to (1 + rgain) n1 between t0 = ``rt0`` and t0 + T (T = ``rdur``) follows the
+    cycloidal motion law in x = (t - t0)/T: the acceleration starts and ends at zero and
+    is continuous (no torque step; RK4 keeps its order across t0 and t0 + T):
 
-        tau = t                                   t <= t0
-        tau = t + rgain (t - t0)^2 / (2 T)        t0 < t < t0 + T
-        tau = t + rgain (t - t0 - T/2)            t >= t0 + T.
+        tau'' = (rgain/T) (1 - cos 2 pi x)
+        tau'  = 1 + rgain (x - sin(2 pi x)/(2 pi))
+        tau   = t + rgain T (x^2/2 + (cos(2 pi x) - 1)/(4 pi^2))      (0 <= x <= 1),
+
+    tau = t before t0 and tau = t + rgain (t - t0 - T/2) after t0 + T.
     """
     r = p[P_RGAIN]
     if r == 0.0:
@@ -155,11 +158,13 @@ def reference_time(t: float, p: np.ndarray) -> tuple[float, float, float]:
     dur = p[P_RDUR]
     if t <= t0:
         return t, 1.0, 0.0
-    u = t - t0
-    if u < dur:
-        a = r / dur
-        return t + 0.5 * a * u * u, 1.0 + a * u, a
-    return t + r * (u - 0.5 * dur), 1.0 + r, 0.0
+    x = (t - t0) / dur
+    if x < 1.0:
+        arg = 2.0 * math.pi * x
+        c = math.cos(arg)
+        tau = t + r * dur * (0.5 * x * x + (c - 1.0) / (4.0 * math.pi * math.pi))
+        return tau, 1.0 + r * (x - math.sin(arg) / (2.0 * math.pi)), r / dur * (1.0 - c)
+    return t + r * (t - t0 - 0.5 * dur), 1.0 + r, 0.0
 
 
 @njit(cache=True, inline="always")
