@@ -91,8 +91,9 @@ class DriverConfig:
     bandwidth_Hz: float | None = None  # speed_control: closed-loop natural frequency of the
     #   rigid chain (Hz); gains derived in gearpipe.params.driver_gains
     damping_ratio: float | None = None  # speed_control: closed-loop damping ratio (-)
-    # run-up (docs/model.md, "Run-up"): the set point ramps linearly from n1 to n1_end over
-    # [ramp_start, ramp_start + ramp_duration] (s) and holds after; null: constant n1
+    # run-up (docs/model.md, "Run-up"): the set point ramps from n1 to n1_end over
+    # [ramp_start, ramp_start + ramp_duration] (s), cycloidal law (continuous acceleration,
+    # kernel.reference_time), and holds after; null: constant n1
     n1_end: float | None = None  # set point at the end of the ramp (r/min)
     ramp_start: float = 0.0  # start of the ramp (s)
     ramp_duration: float | None = None  # length of the ramp (s)
