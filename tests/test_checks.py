@@ -35,7 +35,7 @@ def test_every_schema_field_has_a_rule() -> None:
     """A new field of ModelConfig must be given a rule (or stated free) in checks.RULES."""
     leaves = {path for path, _ in checks.schema_fields(ModelConfig)}
     assert leaves == set(checks.RULES)
-    assert len(leaves) == 8 + 2 * 4 + 2 * 4 + 2 * 7 + 8 + 4 + 3  # ... mesh, damping, driver
+    assert len(leaves) == 8 + 2 * 4 + 2 * 4 + 2 * 7 + 8 + 4 + 6  # ... mesh, damping, driver
 
 
 @dataclasses.dataclass

@@ -85,7 +85,7 @@ def test_reference_time_is_the_integral_of_the_speed() -> None:
     p = pack(job_config(load(RAMP + ["model.driver.ramp_duration=2"]))["model"])
     h = 1e-6
     for t in (0.3, 0.5 + 1e-3, 1.0, 2.49, 2.51, 4.0):
-        tau, dtau, ddtau = K.reference_time(t, p)
+        _tau, dtau, ddtau = K.reference_time(t, p)
         tp, dp, _ = K.reference_time(t + h, p)
         tm, dm, _ = K.reference_time(t - h, p)
         assert abs((tp - tm) / (2 * h) - dtau) < 1e-8
@@ -176,7 +176,7 @@ def test_order_tracking_reads_a_locked_sinusoid() -> None:
                                      "model.driver.ramp_duration=4"]))["model"])  # fmt: skip
     fs = 5000.0
     t = np.arange(0, 4.0, 1 / fs)
-    angle, n = runup.reference(t, p)
+    angle, _n = runup.reference(t, p)
     ratio, amp = 4.0, 3e-6  # f2 of the base pair
     x = amp * np.sin(ratio * angle + 0.3) + 1e-6 * t  # + a trend, removed per frame
     nwin, hop = 1250, 312

@@ -103,6 +103,9 @@ RULES: dict[str, Rule] = {
     "driver.kind": _finite,  # an Enum of the schema: constant_torque or speed_control
     "driver.bandwidth_Hz": _positive,  # null for constant_torque; params.driver_gains
     "driver.damping_ratio": _positive,  #   requires both for speed_control
+    "driver.n1_end": _speed,  # run-up (null: constant speed); params.speed_ramp requires
+    "driver.ramp_start": _nonnegative,  #   speed_control and a ramp_duration with it
+    "driver.ramp_duration": _positive,
 }
 
 

@@ -89,8 +89,8 @@ def stft(
     Returns (frame centre offsets from the first sample (s), frequencies (Hz), amplitudes
     (frames, frequencies)).
     """
-    n = int(round(window_s * fs))
-    hop = max(1, int(round(n * (1 - overlap))))
+    n = round(window_s * fs)
+    hop = max(1, round(n * (1 - overlap)))
     if x.size < n:
         raise ValueError(f"{x.size} samples are shorter than one window ({n})")
     frames = frames_of(x, n, hop)
@@ -213,8 +213,8 @@ def analyse(
                 f"{w:g} s, overlap {ov:g})",
             },
         )
-        n_win = int(round(w * fs))
-        hop = max(1, int(round(n_win * (1 - ov))))
+        n_win = round(w * fs)
+        hop = max(1, round(n_win * (1 - ov)))
         oa = np.array(
             [order_amplitude(run[sig].values, angle, ratios[k], n_win, hop) for k in ORDERS]
         )
