@@ -95,7 +95,7 @@ class DriverConfig:
     # [ramp_start, ramp_start + ramp_duration] (s), cycloidal law (continuous acceleration,
     # kernel.reference_time), and holds after; null: constant n1
     n1_end: float | None = None  # set point at the end of the ramp (r/min)
-    ramp_start: float = 0.0  # start of the ramp (s)
+    ramp_start: float | None = None  # start of the ramp (s); null: 0
     ramp_duration: float | None = None  # length of the ramp (s)
 
 

@@ -196,7 +196,8 @@ def speed_ramp(model: Mapping[str, Any]) -> tuple[float, float, float]:
     if not (math.isfinite(float(n_end)) and n_end > 0):
         raise ConfigError(f"model.driver.n1_end={n_end!r}: must be a positive finite number "
                           "(r/min)")  # fmt: skip
-    t0, dur = drv.get("ramp_start", 0.0), drv.get("ramp_duration")
+    t0, dur = drv.get("ramp_start"), drv.get("ramp_duration")
+    t0 = 0.0 if t0 is None else t0
     if not (math.isfinite(float(t0)) and t0 >= 0):
         raise ConfigError(f"model.driver.ramp_start={t0!r}: must be a finite number >= 0 (s)")
     if dur is None or not (math.isfinite(float(dur)) and dur > 0):
