@@ -14,7 +14,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.signal import find_peaks, peak_prominences
+from numpy.lib.stride_tricks import sliding_window_view
 
 #: the derived frequencies of a run, as dataset attributes ``<name>_Hz``
 BASE = ("f1", "f2", "f3", "f4", "fm")
@@ -58,6 +58,50 @@ class Peak:
     index: int  # bin of the maximum
 
 
+# numpy forms of scipy.signal.find_peaks(x) and peak_prominences(x, peaks, wlen)[0]: the same
+# integers and floats (tests/test_figure_speed.py compares them), without importing
+# scipy.signal, which costs a figure job more start-up time than the peaks take to find.
+
+
+def local_maxima(x: np.ndarray) -> np.ndarray:
+    """Indices of the local maxima of ``x`` (as ``scipy.signal.find_peaks(x)[0]``).
+
+    A maximum is a sample, or a flat run of equal samples (its middle index, rounded
+    down), with a lower neighbour on both sides; the ends of ``x`` are never maxima.
+    """
+    x = np.asarray(x, dtype=float)
+    if x.size < 3:
+        return np.zeros(0, dtype=np.intp)
+    change = np.flatnonzero(x[1:] != x[:-1]) + 1  # first index of each run of equal values
+    starts = np.r_[0, change]
+    ends = np.r_[change - 1, x.size - 1]
+    v = x[starts]
+    k = np.arange(1, starts.size - 1)
+    k = k[(v[k - 1] < v[k]) & (v[k + 1] < v[k])]
+    return ((starts[k] + ends[k]) // 2).astype(np.intp)
+
+
+def prominences(x: np.ndarray, peaks: np.ndarray, wlen: int) -> np.ndarray:
+    """Prominence of each of ``peaks`` in ``x`` within a window of ``wlen`` samples centred
+    on it (as ``scipy.signal.peak_prominences(x, peaks, wlen)[0]``, for ``wlen`` >= 2).
+
+    On each side the search walks away from the peak while samples are not higher than it;
+    the prominence is the peak's height over the higher of the two lowest samples found.
+    """
+    x = np.asarray(x, dtype=float)
+    peaks = np.asarray(peaks, dtype=np.intp)
+    half = int(wlen) // 2
+    wall = np.full(half, np.inf)  # outside x: ends the walk, like the window's edge
+    win = sliding_window_view(np.r_[wall, x, wall], 2 * half + 1)[peaks]  # centred on a peak
+    h = x[peaks][:, None]
+
+    def lowest(side: np.ndarray) -> np.ndarray:
+        stopped = np.cumsum(~(side <= h), axis=1) > 0  # from the first higher sample (or NaN)
+        return np.min(np.where(stopped, np.inf, side), axis=1)
+
+    return x[peaks] - np.maximum(lowest(win[:, half::-1]), lowest(win[:, half:]))
+
+
 def match(
     freqs: np.ndarray,
     amps: np.ndarray,
@@ -90,11 +134,11 @@ def match(
     top = top if ref is None else ref
     if top <= 0 or not np.isfinite(top):
         return []
-    idx, _ = find_peaks(amps)
+    idx = local_maxima(amps)
     idx = idx[shown[idx]]
     if idx.size == 0:
         return []
-    prom = peak_prominences(amps, idx, wlen=2 * window_bins + 1)[0]
+    prom = prominences(amps, idx, 2 * window_bins + 1)
     good = (amps[idx] >= min_height * top) & (prom >= min_prominence * amps[idx])
     idx = idx[good]
     best: dict[int, tuple[float, int, str, float]] = {}

@@ -14,10 +14,10 @@ eccentricity, the shared gamma0 for clearance):
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import matplotlib.pyplot as plt
 import numpy as np
-import xarray as xr
 from matplotlib.axes import Axes
 from matplotlib.collections import PolyCollection
 from matplotlib.colors import LogNorm
@@ -28,6 +28,9 @@ from mpl_toolkits.mplot3d import Axes3D, proj3d
 from . import peaks
 from .style import WIDTH, case_text, exponent, plain, scaled_label, symbol
 from .waveforms import load
+
+if TYPE_CHECKING:  # the files are read by .data (xarray's import is not paid)
+    import xarray as xr
 
 GEAR1 = ("x1", "y1", "theta1")  # driving gear, panels (a1) (b1) (c1)
 GEAR2 = ("x2", "y2", "theta2")  # driven gear, panels (a2) (b2) (c2)

@@ -10,16 +10,19 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import matplotlib.pyplot as plt
 import numpy as np
-import xarray as xr
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.font_manager import FontProperties
 
-from . import peaks
+from . import data, peaks
 from .style import WIDTH, case_text, plain, symbol
+
+if TYPE_CHECKING:  # the figures read files with .data (xarray's import is not paid)
+    import xarray as xr
 
 #: lateral coordinates of Figures 4, 6, 9: driving gear, bearing 1, driven gear, bearing 3
 LATERAL = ("x1", "y1", "xb1", "yb1", "x2", "y2", "xb3", "yb3")
@@ -33,9 +36,8 @@ HEADROOM = 1.35  # top of a spectrum axis over its largest amplitude shown (room
 
 
 def load(path: str | Path) -> xr.Dataset:
-    """The dataset at ``path``, read into memory (the file is closed again)."""
-    with xr.open_dataset(path, engine="netcdf4") as ds:
-        return ds.load()
+    """The dataset at ``path``, read into memory (the file is closed again; see :mod:`.data`)."""
+    return data.load(path)
 
 
 def _units(da: xr.DataArray) -> str:
