@@ -3,8 +3,9 @@
 A figure job used to open its files with xarray, whose import (with pandas) costs a job more
 CPU time than reading the data; the figures need only arrays, their ``units`` and the file's
 attributes. :func:`load` reads every variable with netCDF4 into numpy and offers the part of
-the :class:`xarray.Dataset` interface the figures use (``ds[name].values``, ``.attrs``,
-``.ndim``, ``.transpose``, ``float()``, ``ds.attrs``, ``ds.coords``, ``ds.dims``, ``in``).
+the :class:`xarray.Dataset` interface the figures use (``ds[name].values``, ``ds.name``,
+``.attrs``, ``.ndim``, ``.transpose``, ``float()``, ``ds.attrs``, ``ds.coords``, ``ds.dims``,
+``in``).
 Values are the ones xarray gives (tests/test_figure_speed.py compares them): files that need
 CF decoding beyond a NaN ``_FillValue`` (scale/offset, integer fills, times, groups) are
 handed to xarray instead.
@@ -50,6 +51,12 @@ class Data(Mapping[str, Variable]):
 
     def __getitem__(self, name: str) -> Variable:
         return self._variables[name]
+
+    def __getattr__(self, name: str) -> Variable:  # ds.x1, as xarray allows
+        try:
+            return self.__dict__["_variables"][name]
+        except KeyError:
+            raise AttributeError(name) from None
 
     def __iter__(self) -> Iterator[str]:
         return iter(self._variables)
