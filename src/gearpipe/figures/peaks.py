@@ -2,49 +2,28 @@
 
 The candidates are the paper's characteristic frequencies (rotational f1, f2; bearing
 variable-compliance f3, f4; mesh fm) and the multiples and combinations it labels, all
-computed from a run's derived frequencies (never typed numbers). :func:`match` keeps a
+computed from a run's derived frequencies (never typed numbers), named as the report names
+them (:mod:`gearpipe.lines`). :func:`match` keeps a
 candidate only where the spectrum has a local maximum within a few bins that stands above
 its neighbourhood; :func:`place` stacks the surviving labels so that they do not overlap.
 """
 
 from __future__ import annotations
 
-import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 from scipy.signal import find_peaks, peak_prominences
 
-#: the derived frequencies of a run, as dataset attributes ``<name>_Hz``
-BASE = ("f1", "f2", "f3", "f4", "fm")
+from .. import lines
 
-
-def base_frequencies(attrs: Mapping[str, object]) -> dict[str, float]:
-    """The derived frequencies ``f1..fm`` (Hz) from a run's or spectrum's attributes."""
-    return {k: float(attrs[f"{k}_Hz"]) for k in BASE}  # type: ignore[arg-type]
-
-
-def candidates(base: Mapping[str, float]) -> dict[str, float]:
-    """Label -> frequency (Hz) of the components the paper labels, in priority order.
-
-    The fundamentals first, then harmonics (2f2..6f2, 2f3..6f3, 2fm) and combinations
-    (f4 + k f2, fm +- f1, f2, f3); a label reads like ``"f4+2f2"`` (see :func:`tex`).
-    """
-    f1, f2, f3, f4, fm = (base[k] for k in BASE)
-    out = {"f1": f1, "f2": f2, "f3": f3, "f4": f4, "fm": fm}
-    out |= {f"{k}f3": k * f3 for k in range(2, 7)}
-    out |= {f"{k}f2": k * f2 for k in range(2, 7)}
-    out |= {"f4+f2": f4 + f2, "f4+2f2": f4 + 2 * f2, "f4+3f2": f4 + 3 * f2, "f4-f2": f4 - f2}
-    out |= {"2f1": 2 * f1, "2f4": 2 * f4, "2fm": 2 * fm}
-    out |= {"fm-f1": fm - f1, "fm+f1": fm + f1, "fm-f2": fm - f2, "fm+f2": fm + f2}
-    out |= {"fm-f3": fm - f3, "fm+f3": fm + f3}
-    return out
-
-
-def tex(label: str) -> str:
-    """Mathtext of a candidate label: ``"f4+2f2"`` -> ``"$f_4+2f_2$"``, ``"fm"`` -> ``"$f_m$"``."""
-    return "$" + re.sub(r"f([0-9m])", r"f_\1", label) + "$"
+#: the line vocabulary is gearpipe.lines (shared with the report): the derived frequencies
+#: f1..fm, the labelled candidates and their mathtext
+BASE = lines.BASE
+base_frequencies = lines.from_attrs
+candidates = lines.candidates
+tex = lines.tex
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,96 @@
+"""One vocabulary of excitation lines (gearpipe.lines) for the figures and the report.
+
+The figures label a spectral peak with a candidate's label (gearpipe.figures.peaks.match);
+the report names a line by the same label (claim_checks: the dominant line's name, every
+``freq`` of a check). Here both routes read the same synthetic spectrum and must give the
+same name to the same line; the labels and the claims file's expressions evaluate alike.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import xarray as xr
+import yaml
+
+from gearpipe import lines as L
+from gearpipe import validation as V
+from gearpipe.config import CONF_DIR
+from gearpipe.figures import peaks as P
+
+#: the paper's derived frequencies at n1 = 500 r/min (Hz): no two low lines coincide
+BASE = {"f1": 25 / 3, "f2": 100 / 3, "f3": 52.0, "f4": 147.4, "fm": 2500 / 3}
+
+
+def _spectrum(tops: dict[str, float], df: float = 0.25) -> xr.Dataset:
+    """A spectrum (0 .. 1000 Hz) with one narrow line of amplitude ``tops[label]`` at the
+    bin nearest each labelled line."""
+    f = np.arange(0.0, 1000.0, df)
+    a = np.full(f.size, 1e-4)
+    cand = L.candidates(BASE)
+    for lab, amp in tops.items():
+        a[int(np.argmin(np.abs(f - cand[lab])))] = amp
+    return xr.Dataset({"x1": ("frequency", a)}, coords={"frequency": f},
+                      attrs={f"{k}_Hz": v for k, v in BASE.items()})  # fmt: skip
+
+
+def test_labels_and_expressions_evaluate_alike() -> None:
+    cand = L.candidates(BASE)
+    for lab, hz in L.named_lines(BASE).items():
+        assert L.frequency(lab, BASE) == pytest.approx(hz, rel=1e-12), lab
+    assert L.frequency("2*f3", BASE) == L.frequency("2f3", BASE) == cand["2f3"]
+    assert L.frequency("f4 + 2*f2", BASE) == pytest.approx(cand["f4+2f2"])
+    assert L.frequency("0.5f1", BASE) == pytest.approx(BASE["f1"] / 2)
+    assert L.label("2*f3") == "2f3" and L.label("f4 + 2*f2") == "f4+2f2"
+    assert L.label("f3*2") == "2f3" and L.label("fm - f1") == "fm-f1" and L.label("fm") == "fm"
+    with pytest.raises(ValueError, match="unknown name"):
+        L.frequency("2f5", BASE)
+    with pytest.raises(ValueError, match="not allowed"):
+        L.frequency("f1 ** 2", BASE)
+
+
+def test_figure_labels_are_the_report_names() -> None:
+    """Every peak the figures label is named the same by the report's naming route."""
+    tops = {"f3": 1.0, "2f3": 0.5, "f4+f2": 0.3, "fm": 0.8, "fm-f1": 0.2, "f1": 0.1}
+    s = _spectrum(tops)
+    freq, amp = s.frequency.values, s["x1"].values
+    found = P.match(freq, amp, P.candidates(P.base_frequencies(s.attrs)))
+    assert {p.label for p in found} == set(tops)
+    for p in found:
+        assert L.name_of(p.frequency, L.frequencies(s), freq) == p.label
+        assert P.tex(p.label) == L.tex(p.label)
+
+
+@pytest.mark.parametrize("top", ["2f3", "f4+f2", "fm-f1", "3f2"])
+def test_dominant_line_named_as_in_the_figure(tmp_path: Path, top: str) -> None:
+    """The report's text for the largest line carries the figure's label of that peak."""
+    s = _spectrum({top: 1.0, "f3": 0.3})
+    path = tmp_path / "s.nc"
+    s.to_netcdf(path, engine="netcdf4")
+    data = V.Data(spectra={"e": path})
+    chk = {"kind": "dominant_peak", "experiment": "e", "signal": "x1", "freq": "2*f3"}
+    ours = V.run_check(data, chk, dict(V.DEFAULTS, fmax="1.2*fm"))[0]
+    (figure_peak,) = [p for p in P.match(s.frequency.values, s["x1"].values,
+                                         P.candidates(BASE)) if p.amplitude == 1.0]  # fmt: skip
+    assert figure_peak.label == top
+    assert f"Hz = {top} (" in ours
+    assert "2f3 line" in ours and "2*f3" not in ours  # the check's own line, by its label
+
+
+def test_claims_file_lines_are_named_lines() -> None:
+    """Every line a claim checks is a line of the vocabulary, so it reads as in a figure."""
+    doc = yaml.safe_load((CONF_DIR / "validation" / "claims.yaml").read_text())
+    named = L.named_lines(BASE)
+    seen = 0
+    for section in doc["sections"]:
+        for c in section["claims"]:
+            for chk in [c["check"], *(e.get("check", {}) for e in c.get("evidence") or ())]:
+                for key in ("freq", "expr", "near"):
+                    if key in chk:
+                        lab = L.label(chk[key])
+                        assert lab in named, (c["id"], chk[key])
+                        assert L.frequency(chk[key], BASE) == pytest.approx(named[lab])
+                        seen += 1
+    assert seen > 40
