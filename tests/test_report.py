@@ -4,6 +4,7 @@ points per sweep; both files are written, every claim has a row, figures are emb
 from __future__ import annotations
 
 import re
+from html.parser import HTMLParser
 from pathlib import Path
 
 import numpy as np
@@ -84,6 +85,11 @@ def test_report_has_every_claim_and_both_files(tiny: dict[str, dict[str, Path]])
     assert "data:image/png;base64," in page
     assert "http://" not in page and "https://" not in page.replace("https://doi.org", "")
     assert page.count("<tr>") > len(claims)
+    # real tables (markdown-it-py): no cell shows a bar that is not in the Markdown's text
+    cells = _cells_of(page)
+    assert cells.tables >= 3
+    assert sum(c.count("|") for c in cells.cells) == text.count("\\|")
+    assert page.count('<tr class="section">') == len({c.section for c in claims})
     # the Td table: the paper row and one row per torque of the sweep
     assert "| paper (axis centres) |" in text
     for td in ("600", "800", "1000"):
@@ -134,3 +140,47 @@ def test_report_without_static_levels_is_a_clear_error(tiny: dict[str, dict[str,
         report.build(CLAIMS, tiny["runs"], tiny["spectra"],
                      _torque_with(tiny, tmp_path, "dropped"), {}, tmp_path / "r.md",
                      tmp_path / "r.html")  # fmt: skip
+
+
+class _Cells(HTMLParser):
+    """The text of every table cell of an HTML page, and its tables' count."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.cells: list[str] = []
+        self.tables = 0
+        self._in = False
+
+    def handle_starttag(self, tag: str, attrs: list[tuple[str, str | None]]) -> None:
+        self.tables += tag == "table"
+        if tag in ("td", "th"):
+            self._in, self.cells = True, [*self.cells, ""]
+
+    def handle_endtag(self, tag: str) -> None:
+        self._in = self._in and tag not in ("td", "th")
+
+    def handle_data(self, data: str) -> None:
+        if self._in:
+            self.cells[-1] += data
+
+
+def _cells_of(page: str) -> _Cells:
+    p = _Cells()
+    p.feed(page)
+    return p
+
+
+def test_html_tables_are_real_tables_without_stray_bars() -> None:
+    """Section rows (bold first cell, empty others) and escaped bars: the library's tables."""
+    md = ("| claim | source | ours | verdict |\n|---|---|---|---|\n"
+          "| **Section 3: derived frequencies** | | | |\n"
+          "| `freq-f1` | Fig. 4 | a \\| b | agree |\n| `x` | p. 8 | c | n.a. |\n\n"
+          "Text with `code` and **bold**.\n")  # fmt: skip
+    page = report.html_from_markdown(md, {}, Path("."))
+    cells = _cells_of(page)
+    assert cells.tables == 1 and "<thead>" in page and "<tbody>" in page
+    assert cells.cells[4] == "Section 3: derived frequencies"
+    assert '<tr class="section">\n<td colspan="4">' in page
+    assert [c for c in cells.cells if "|" in c] == ["a | b"]  # the escaped one, only
+    assert '<td class="agree">agree</td>' in page and '<td class="na">n.a.</td>' in page
+    assert "<p>Text with <code>code</code> and <strong>bold</strong>.</p>" in page

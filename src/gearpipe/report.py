@@ -18,6 +18,8 @@ from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
+from markdown_it import MarkdownIt
+from markdown_it.token import Token
 
 from . import REFERENCE, __version__
 from . import validation as V
@@ -233,92 +235,74 @@ h3 { margin-top: 1.5em; }
 """
 
 
-def _inline(md: str) -> str:
-    """Inline Markdown (code, bold, italic, links) of one escaped line to HTML."""
-    s = _html.escape(md, quote=False)
-    s = re.sub(r"`([^`]+)`", r"<code>\1</code>", s)
-    s = re.sub(r"\*\*([^*]+)\*\*", r"<strong>\1</strong>", s)
-    s = re.sub(r"(?<![\w*])\*([^*]+)\*(?![\w*])", r"<em>\1</em>", s)
-    s = re.sub(r"\[([^\]]+)\]\(([^)]+)\)", r'<a href="\2">\1</a>', s)
-    return s
+def _parser() -> MarkdownIt:
+    """CommonMark with GitHub tables; raw HTML kept (the report's ``<a id>`` anchors)."""
+    return MarkdownIt("commonmark", {"html": True}).enable("table")
 
 
-def html_from_markdown(md: str, figures: Mapping[str, Path], md_dir: Path) -> str:
-    """A self-contained HTML page from the report's Markdown: tables, headings, lists,
-    paragraphs; each figure image embedded as base64 PNG."""
-    out: list[str] = []
-    table: list[str] = []
-    para: list[str] = []
-    items: list[str] = []
+def _cells(row: list[Token]) -> list[list[Token]]:
+    """The cells (td_open .. td_close tokens) of one table row's tokens."""
+    cells: list[list[Token]] = []
+    for t in row:
+        if t.type in ("td_open", "th_open"):
+            cells.append([])
+        if cells:
+            cells[-1].append(t)
+    return cells
 
-    def flush() -> None:
-        if para:
-            out.append("<p>" + " ".join(_inline(p) for p in para) + "</p>")
-            para.clear()
-        if items:
-            out.append("<ul>" + "".join(f"<li>{_inline(i)}</li>" for i in items) + "</ul>")
-            items.clear()
-        if table:
-            rows = [r.strip().strip("|").split(" | ") for r in table]
-            head, body = rows[0], rows[2:]
-            h = "".join(f"<th>{_inline(c.strip())}</th>" for c in head)
-            b = []
-            for r in body:
-                cells = [c.strip() for c in r]
-                if len(cells) > 1 and cells[0].startswith("**") and not any(cells[1:]):
-                    b.append(f'<tr class="section"><td colspan="{len(head)}">'
-                             f"{_inline(cells[0])}</td></tr>")  # fmt: skip
-                    continue
-                tds = []
-                for c in cells:
-                    cls = ""
-                    if "disagree" in c:
-                        cls = ' class="disagree"'
-                    elif c == "agree":
-                        cls = ' class="agree"'
-                    elif c == "n.a.":
-                        cls = ' class="na"'
-                    tds.append(f"<td{cls}>{_inline(c.replace(chr(92) + '|', '|'))}</td>")
-                b.append("<tr>" + "".join(tds) + "</tr>")
-            out.append(f"<table><thead><tr>{h}</tr></thead><tbody>{''.join(b)}</tbody></table>")
-            table.clear()
 
-    for line in md.splitlines():
-        img = re.fullmatch(r"!\[([^\]]*)\]\(([^)]+)\)", line.strip())
-        if line.startswith("|"):
-            if para or items:
-                flush()
-            table.append(line)
+def _style_rows(tokens: list[Token]) -> list[Token]:
+    """Section rows (a bold first cell, the others empty) span the table as one cell of
+    class ``section``; verdict cells get the class of their verdict."""
+    out: list[Token] = []
+    i = 0
+    while i < len(tokens):
+        t = tokens[i]
+        if t.type != "tr_open":
+            out.append(t)
+            i += 1
             continue
-        if table:
-            flush()
-        if not line.strip():
-            flush()
-        elif line.startswith("<a id="):
-            flush()
-            out.append(line)
-        elif img:
-            flush()
-            stem, rel = img.group(1), img.group(2)
-            path = Path(figures.get(stem, md_dir / rel))
-            data = base64.b64encode(path.read_bytes()).decode("ascii")
-            out.append(f'<p><img alt="{_html.escape(stem)}" '
-                       f'src="data:image/png;base64,{data}"></p>')  # fmt: skip
-        elif line.startswith("#"):
-            flush()
-            level = len(line) - len(line.lstrip("#"))
-            out.append(f"<h{level}>{_inline(line[level:].strip())}</h{level}>")
-        elif line.startswith("- "):
-            if para:
-                out.append("<p>" + " ".join(_inline(p) for p in para) + "</p>")
-                para.clear()
-            items.append(line[2:])
+        j = next(k for k in range(i, len(tokens)) if tokens[k].type == "tr_close")
+        cells = _cells(tokens[i + 1:j])
+        text = [c[1].content.strip() if len(c) > 2 else "" for c in cells]
+        if len(cells) > 1 and cells[0][0].type == "td_open" and text[0].startswith("**") \
+                and not any(text[1:]):  # fmt: skip
+            t.attrSet("class", "section")
+            cells[0][0].attrSet("colspan", str(len(cells)))
+            out += [t, *cells[0], tokens[j]]
         else:
-            para.append(line)
-    flush()
-    body = "\n".join(out)
+            for c, txt in zip(cells, text, strict=True):
+                cls = ("disagree" if "disagree" in txt else "agree" if txt == "agree"
+                       else "na" if txt == "n.a." else None)  # fmt: skip
+                if cls and c[0].type == "td_open":
+                    c[0].attrSet("class", cls)
+            out += tokens[i:j + 1]
+        i = j + 1
+    return out
+
+
+def _embed_images(tokens: list[Token], figures: Mapping[str, Path], md_dir: Path) -> None:
+    """Each image's ``src`` replaced by its PNG as a base64 data URI (``figures`` by alt
+    text, else the path relative to ``md_dir``)."""
+    for t in tokens:
+        for ch in t.children or ():
+            if ch.type == "image":
+                stem, rel = ch.content, str(ch.attrGet("src"))
+                path = Path(figures.get(stem, md_dir / rel))
+                data = base64.b64encode(path.read_bytes()).decode("ascii")
+                ch.attrSet("src", f"data:image/png;base64,{data}")
+
+
+def html_from_markdown(md: str, figures: Mapping[str, Path], md_dir: Path,
+                       title: str = "Validation against Zhou et al. (2015)") -> str:  # fmt: skip
+    """A self-contained HTML page from the report's Markdown (markdown-it-py: CommonMark and
+    tables); each figure image embedded as base64 PNG."""
+    parser = _parser()
+    tokens = _style_rows(parser.parse(md))
+    _embed_images(tokens, figures, md_dir)
+    body = parser.renderer.render(tokens, parser.options, {})
     return ("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-            "<title>Validation against Zhou et al. (2015)</title>\n"
+            f"<title>{_html.escape(title)}</title>\n"
             f"<style>{_CSS}</style>\n</head>\n<body>\n{body}\n</body>\n</html>\n")  # fmt: skip
 
 
