@@ -24,6 +24,8 @@ from markdown_it.token import Token
 from . import REFERENCE, __version__
 from . import validation as V
 from .atomic import write_text
+from .beyond import load as load_beyond
+from .beyond import pointer
 
 _MARK = {V.AGREE: "agree", V.DISAGREE: "**disagree**", V.NA: "n.a."}
 
@@ -308,12 +310,14 @@ def html_from_markdown(md: str, figures: Mapping[str, Path], md_dir: Path,
 
 def build(claims: Path, runs: Mapping[str, Path], spectra: Mapping[str, Path],
           waterfalls: Mapping[str, Path], figures: Mapping[str, Path], markdown: Path,
-          html: Path) -> None:  # fmt: skip
+          html: Path, beyond: Path | None = None) -> None:  # fmt: skip
     """Evaluate the claims file on the results and write the report (Markdown and HTML).
 
     ``runs``/``spectra`` by experiment name (fig04, fig06, fig09, evidence_*), ``waterfalls``
     by sweep name (speed, eccentricity, clearance, torque), ``figures`` by figure stem
-    (PNG paths; a missing one gets a placeholder line). Both files are written atomically.
+    (PNG paths; a missing one gets a placeholder line); ``beyond``: the registry of "Beyond
+    the paper" (:mod:`gearpipe.beyond`), whose sections a short section points to. Both files
+    are written atomically.
     """
     claims, markdown, html = Path(claims), Path(markdown), Path(html)
     claim_list, settings = V.load_claims(claims)
@@ -323,6 +327,8 @@ def build(claims: Path, runs: Mapping[str, Path], spectra: Mapping[str, Path],
     results = V.evaluate(claim_list, data, settings)
     figs = {k: Path(v) for k, v in figures.items()}
     md = _markdown(results, claim_list, data, figs, markdown.parent.resolve(), claims)
+    if beyond is not None:
+        md += "\n" + "\n".join(pointer(load_beyond(beyond))) + "\n"
     write_text(markdown, md)
     write_text(html, html_from_markdown(md, figs, markdown.parent.resolve()))
 

@@ -7,6 +7,7 @@ from pathlib import Path
 from types import SimpleNamespace
 
 import gearpipe
+import gearpipe.beyond
 import gearpipe.figures
 import gearpipe.params
 from gearpipe import experiments, integrity
@@ -43,6 +44,9 @@ SWEEPS = [e for e in EXPERIMENTS if experiments.sweep_axis(e)]
 SINGLE = [e for e in EXPERIMENTS if not experiments.sweep_axis(e)]
 SPECTRUM_SETTINGS = experiments.spectrum_settings(OVERRIDES)
 FIGURES = {f.name: f for f in gearpipe.figures.FIGURES}
+#: the sections of "Beyond the paper" (conf/validation/beyond.yaml; rule beyond, the gallery)
+BEYOND = gearpipe.beyond.load(gearpipe.beyond.REGISTRY)
+BEYOND_FIGURES = {f.stem: f for s in BEYOND for f in s.figures}
 
 
 
@@ -106,7 +110,8 @@ REPORT_FILES = ["results/report.md", "results/report.html"]
 #: the outputs of the `dynamics` target; each rule file of an analysis beyond the paper
 #: (workflow/rules/*.smk) appends its own
 DYNAMICS_FILES = []
-GALLERY_FILES = [f"docs/gallery/{name}.png" for name in FIGURES] + ["docs/gallery/README.md"]
+GALLERY_FILES = [f"docs/gallery/{name}.png" for name in [*FIGURES, *BEYOND_FIGURES]]
+GALLERY_FILES += ["docs/gallery/README.md"]
 REPORT_INPUTS = {single_run(e) for e in SINGLE} | {single_spectrum(e) for e in SINGLE}
 REPORT_INPUTS |= {waterfall_path(s) for s in SWEEPS} | set(FIGURE_FILES[::2])  # the PNGs
 

@@ -36,14 +36,17 @@ rule table1:
 
 
 rule gallery:
-    """Previews (under 200 kB each) of every figure beside the paper's caption."""
+    """Previews (under 200 kB each) of every figure beside the paper's caption, then the
+    figures beyond the paper (conf/validation/beyond.yaml) beside theirs."""
     input:
-        pngs=[f"results/figures/{name}.png" for name in FIGURES],
+        pngs=[f"results/figures/{name}.png" for name in FIGURES]
+        + [f.path for f in BEYOND_FIGURES.values()],
         code=code_inputs("gearpipe.pipeline.gallery_files"),
     output:
         GALLERY_FILES,
     params:
-        names=list(FIGURES),
+        names=[*FIGURES, *BEYOND_FIGURES],
+        captions={k: f.caption for k, f in BEYOND_FIGURES.items()},
     log:
         "results/logs/gallery.log",
     localrule: True

@@ -2,4 +2,5 @@
 from gearpipe import pipeline
 
 pipeline.start_log(snakemake.log[0])  # noqa: F821 - injected by Snakemake
-pipeline.gallery_files(snakemake.params.names, list(snakemake.input.pngs), list(snakemake.output))  # noqa: F821
+pipeline.gallery_files(snakemake.params.names, list(snakemake.input.pngs), list(snakemake.output),  # noqa: F821
+                       captions=dict(snakemake.params.captions))  # noqa: F821

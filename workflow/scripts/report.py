@@ -5,6 +5,7 @@ pipeline.start_log(snakemake.log[0])  # noqa: F821 - injected by Snakemake
 with integrity.one_line_errors():
     pipeline.report_files(
         claims=snakemake.input.claims,  # noqa: F821
+        beyond=snakemake.input.beyond,  # noqa: F821
         single=snakemake.params.single,  # noqa: F821
         runs=list(snakemake.input.runs),  # noqa: F821
         spectra=list(snakemake.input.spectra),  # noqa: F821

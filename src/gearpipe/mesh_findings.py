@@ -1,0 +1,112 @@
+"""Findings of the mesh options (TVMS, backlash) for "Beyond the paper", from their data.
+
+:func:`findings` reads the impact-regime map (``results/mesh/impact_map.nc``, from
+:mod:`gearpipe.impact_map`) and the two runs of the TVMS comparison (base case with the TVMS
+off and on, ``results/mesh/runs/tvms_{off,on}.nc``) and returns Markdown lines: the share of
+the n1 x backlash grid in each impact regime and where each occurs, the peak mesh force, and
+the mesh lines (fm, 2fm and their sidebands, named as in the figures: :mod:`gearpipe.lines`)
+of y1 and theta2 with the TVMS off and on. Every number is computed here from the files.
+"""
+
+from __future__ import annotations
+
+from os import PathLike
+
+import numpy as np
+import xarray as xr
+import yaml
+
+from . import dataset
+from .impact_map import REGIMES
+from .lines import frequencies, frequency
+from .measures import fmt, line_amplitude
+from .spectra import amplitude_spectrum
+
+#: the lines of the TVMS comparison's table: the mesh harmonics and their f1 sidebands
+MESH_LINES = ("fm", "2fm", "fm-f1", "fm+f1", "fm-f2", "fm+f2")
+SIGNALS = ("y1", "theta2")
+
+
+def regime_shares(ds: xr.Dataset) -> dict[str, float]:
+    """Regime name -> fraction (0..1) of the grid's points in that regime."""
+    regime = np.asarray(ds["regime"].values)
+    return {name: float(np.mean(regime == k)) for k, name in enumerate(REGIMES)}
+
+
+def regime_lines(ds: xr.Dataset) -> list[str]:
+    """Markdown: the regimes' shares, their n1 and backlash ranges, the peak mesh force."""
+    n1, bl = ds["n1"].values, ds["backlash"].values
+    regime = np.asarray(ds["regime"].values)
+    shares = regime_shares(ds)
+    out = [f"**Impact regimes** over a grid of {n1.size} speeds (n1 = {n1.min():.0f}-"
+           f"{n1.max():.0f} r/min) x {bl.size} backlash values (0-{bl.max() * 1e6:.0f} um), "
+           f"each run classified from its stored contact state: "
+           + ", ".join(f"{name} {100 * shares[name]:.1f} %" for name in REGIMES)
+           + " of the grid points.", ""]  # fmt: skip
+    rows = ["| regime | points | n1 range (r/min) | backlash range (um) | "
+            "largest time fraction apart |", "|---|---|---|---|---|"]  # fmt: skip
+    for k, name in enumerate(REGIMES):
+        i, j = np.nonzero(regime == k)
+        if i.size == 0:
+            rows.append(f"| {name} | 0 | - | - | - |")
+            continue
+        sep = float(ds["separated_fraction"].values[i, j].max())
+        rows.append(f"| {name} | {i.size} | {n1[i].min():.0f}-{n1[i].max():.0f} | "
+                    f"{bl[j].min() * 1e6:.1f}-{bl[j].max() * 1e6:.1f} | {sep:.3f} |")  # fmt: skip
+    out += [*rows, ""]
+    zero = bl == 0
+    if zero.any():
+        out.append(f"At zero backlash {100 * float(np.mean(regime[:, zero] == 0)):.0f} % of the "
+                   "speeds have no impact (the teeth cannot part without a gap).")  # fmt: skip
+    impact = regime > 0
+    if impact.any():
+        first = [float(bl[np.argmax(impact[i])]) for i in range(n1.size) if impact[i].any()]
+        out.append(f"Impacts start at a backlash of {min(first) * 1e6:.1f} um "
+                   f"(smallest over the speeds) to {max(first) * 1e6:.1f} um (largest); "
+                   f"{int(impact.any(axis=1).sum())} of {n1.size} speeds have impacts somewhere "
+                   "on the grid.")  # fmt: skip
+    if "Fm_peak_ratio" in ds:
+        r = ds["Fm_peak_ratio"].values
+        i, j = np.unravel_index(int(np.argmax(r)), r.shape)
+        out.append(f"The largest mesh force is {r[i, j]:.3g} x the static Td/rb1, at n1 = "
+                   f"{n1[i]:.0f} r/min and backlash {bl[j] * 1e6:.1f} um.")  # fmt: skip
+    return [*out, ""]
+
+
+def _line_amp(run: xr.Dataset, signal: str, line: str) -> float:
+    t = run["time"].values
+    f, a = amplitude_spectrum(run[signal].values, 1.0 / float(np.median(np.diff(t))), "hann")
+    return line_amplitude(f, a, frequency(line, frequencies(run)))[0]
+
+
+def tvms_lines(off: xr.Dataset, on: xr.Dataset) -> list[str]:
+    """Markdown: the contact ratio in use and the mesh lines with the TVMS off and on."""
+    derived = yaml.safe_load(str(on.attrs.get("derived", "{}"))) or {}
+    eps = derived.get("contact_ratio")
+    out = ["**Time-varying mesh stiffness.** The base case with the rectangular TVMS"
+           + (f" (contact ratio {float(eps):.4f}, from the run's derived attributes)"
+              if eps is not None else "")
+           + " beside the constant mesh stiffness: amplitudes of the mesh lines in the Hann "
+           "spectrum of each run's kept window (m, rad).", ""]  # fmt: skip
+    head = "| line | " + " | ".join(f"{s} off | {s} on | on/off" for s in SIGNALS) + " |"
+    out += [head, "|---|" + "---|---|---|" * len(SIGNALS)]
+    ratios: dict[str, list[float]] = {s: [] for s in SIGNALS}
+    for line in MESH_LINES:
+        cells = []
+        for s in SIGNALS:
+            a, b = _line_amp(off, s, line), _line_amp(on, s, line)
+            r = b / a if a > 0 else float("inf")
+            ratios[s].append(r)
+            cells.append(f"{fmt(a)} | {fmt(b)} | {r:.3g}")
+        out.append(f"| {line} | " + " | ".join(cells) + " |")
+    out += ["", "With the TVMS on, " + "; ".join(
+        f"the 2fm line of {s} is {ratios[s][1]:.3g} x and the fm line {ratios[s][0]:.3g} x "
+        "its constant-stiffness value" for s in SIGNALS) + ".", ""]  # fmt: skip
+    return out
+
+
+def findings(impact_map: str | PathLike, tvms_off: str | PathLike,
+             tvms_on: str | PathLike) -> list[str]:  # fmt: skip
+    """Markdown lines of the mesh section (see the module docstring)."""
+    return [*tvms_lines(dataset.read(tvms_off), dataset.read(tvms_on)),
+            *regime_lines(dataset.read(impact_map))]  # fmt: skip
