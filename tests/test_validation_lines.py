@@ -94,3 +94,19 @@ def test_claims_file_lines_are_named_lines() -> None:
                         assert L.frequency(chk[key], BASE) == pytest.approx(named[lab])
                         seen += 1
     assert seen > 40
+
+
+def test_mesh_figure_labels_are_named_lines() -> None:
+    """The TVMS comparison's labels (k fm, k fm +- f1, f2) are lines of the vocabulary."""
+    from gearpipe import mesh_figures, mesh_findings
+
+    attrs = {f"{k}_Hz": v for k, v in BASE.items()}
+    drawn = mesh_figures.sideband_lines(attrs)
+    named = L.named_lines(BASE)
+    assert list(drawn) == ["fm", "fm-f1", "fm+f1", "fm-f2", "fm+f2",
+                           "2fm", "2fm-f1", "2fm+f1", "2fm-f2", "2fm+f2"]  # fmt: skip
+    freq = np.arange(0.0, 2000.0, 0.25)
+    for lab, hz in drawn.items():
+        assert named[lab] == pytest.approx(hz) and L.frequency(lab, BASE) == pytest.approx(hz)
+        assert L.name_of(hz, BASE, freq) == lab
+    assert set(mesh_findings.MESH_LINES) <= set(drawn)

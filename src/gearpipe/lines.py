@@ -59,11 +59,27 @@ def candidates(base: Mapping[str, float]) -> dict[str, float]:
 
 def named_lines(base: Mapping[str, float]) -> dict[str, float]:
     """Every line the report names: :func:`candidates` (in their order), then the low
-    harmonics k * base (k in :data:`HARMONICS`) not among them."""
+    harmonics k * base (k in :data:`HARMONICS`) and the mesh :func:`sidebands` not among
+    them: every label a figure draws."""
     out = candidates(base)
     for k in BASE:
         for n in HARMONICS:
             out.setdefault(f"{n}{k}", n * base[k])
+    for k, v in sidebands(base).items():
+        out.setdefault(k, v)
+    return out
+
+
+def sidebands(base: Mapping[str, float], harmonics: int = 2) -> dict[str, float]:
+    """Label -> frequency (Hz) of the mesh harmonics and their sidebands: k fm and
+    k fm -+ f1, k fm -+ f2 for k = 1..``harmonics`` (``"fm"``, ``"2fm-f1"``, ...)."""
+    out: dict[str, float] = {}
+    for k in range(1, harmonics + 1):
+        m = "" if k == 1 else str(k)
+        out[f"{m}fm"] = k * base["fm"]
+        for name in ("f1", "f2"):
+            out[f"{m}fm-{name}"] = k * base["fm"] - base[name]
+            out[f"{m}fm+{name}"] = k * base["fm"] + base[name]
     return out
 
 

@@ -18,6 +18,7 @@ import numpy as np
 import xarray as xr
 from matplotlib.figure import Figure
 
+from . import lines as lines_
 from .figures import style
 from .params import derive, mesh_options
 from .spectra import amplitude_spectrum
@@ -54,16 +55,10 @@ def tvms_wave(model: Mapping[str, Any], periods: int = 3) -> Figure:
 
 
 def sideband_lines(attrs: Mapping[str, Any], harmonics: int = 2) -> dict[str, float]:
-    """Label -> frequency (Hz): k fm and k fm +- f1, k fm +- f2 for k = 1..harmonics."""
-    fm, f1, f2 = (float(attrs[f"{k}_Hz"]) for k in ("fm", "f1", "f2"))
-    out: dict[str, float] = {}
-    for k in range(1, harmonics + 1):
-        m = "" if k == 1 else str(k)
-        out[f"{m}fm"] = k * fm
-        for name, f in (("f1", f1), ("f2", f2)):
-            out[f"{m}fm-{name}"] = k * fm - f
-            out[f"{m}fm+{name}"] = k * fm + f
-    return out
+    """Label -> frequency (Hz): k fm and k fm +- f1, k fm +- f2 for k = 1..harmonics
+    (the line vocabulary of :mod:`gearpipe.lines`, shared with the report)."""
+    base = {k: float(attrs[f"{k}_Hz"]) for k in ("fm", "f1", "f2")}
+    return lines_.sidebands(base, harmonics)
 
 
 def tvms_comparison(off: xr.Dataset, on: xr.Dataset, signals: tuple[str, ...] = ("y1", "theta2"),

@@ -22,8 +22,9 @@ from .lines import frequencies, frequency
 from .measures import fmt, line_amplitude
 from .spectra import amplitude_spectrum
 
-#: the lines of the TVMS comparison's table: the mesh harmonics and their f1 sidebands
-MESH_LINES = ("fm", "2fm", "fm-f1", "fm+f1", "fm-f2", "fm+f2")
+#: the lines of the TVMS comparison's table: the mesh harmonics and their sidebands, the
+#: labels of the comparison figure (:func:`gearpipe.lines.sidebands`), fm and 2fm first
+MESH_LINES = ("fm", "2fm", "fm-f1", "fm+f1", "fm-f2", "fm+f2", "2fm-f1", "2fm+f1")
 SIGNALS = ("y1", "theta2")
 
 
