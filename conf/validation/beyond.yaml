@@ -1,5 +1,5 @@
 # "Beyond the paper": the registry of the sections of results/beyond.md and .html (target
-# `snakemake -j2 dynamics`, rule `beyond` in workflow/rules/report.smk; docs/decisions.md D18).
+# `snakemake -j2 dynamics`, rule `beyond` in workflow/rules/report.smk; docs/decisions.md D13).
 # Each analysis beyond the paper contributes one section:
 #   name:     key of the section (an anchor, the gallery's group)
 #   title:    its heading

@@ -1,5 +1,5 @@
 # The validation report: every claim of the paper beside our number (conf/validation/), and
-# "Beyond the paper" (results/beyond.*, part of the dynamics target; docs/decisions.md D12).
+# "Beyond the paper" (results/beyond.*, part of the dynamics target; docs/decisions.md D13).
 
 
 rule report:
