@@ -52,7 +52,7 @@ def _run(tmp: Path, name: str, a_fm: float, a_2fm: float) -> Path:
 
 def test_mesh_findings_are_the_data(tmp_path: Path) -> None:
     m = _map(tmp_path)
-    off, on = _run(tmp_path, "off", 1e-6, 1e-8), _run(tmp_path, "on", 2e-6, 4e-7)
+    off, on = _run(tmp_path, "off", 1e-6, 1e-10), _run(tmp_path, "on", 2e-6, 4e-7)
     text = "\n".join(mesh_findings.findings(m, off, on))
     shares = mesh_findings.regime_shares(dataset.read(m))
     assert shares == {REGIMES[0]: 0.6, REGIMES[1]: 0.3, REGIMES[2]: 0.1}
@@ -63,10 +63,13 @@ def test_mesh_findings_are_the_data(tmp_path: Path) -> None:
     assert "Impacts start at a backlash of 26.7 um" in text
     assert "3.5 x the static Td/rb1, at n1 = 1000 r/min and backlash 40.0 um" in text
     assert "contact ratio 1.6712" in text
-    # fm and 2fm of y1 (Hann window, line on a bin: the amplitude itself), off | on | on/off
-    assert "| fm | 1.00e-06 | 2.00e-06 | 2 |" in text
-    assert "| 2fm | 1.00e-08 | 4.00e-07 | 40 |" in text
-    assert "the 2fm line of y1 is 40 x and the fm line 2 x" in text
+    # fm and 2fm (Hann window, line on a bin: the amplitude itself), off | on | on/off for
+    # y1, then theta2 (1e-3 y1); 2fm off is 1e-4 of fm: not visible (< 0.5 %)
+    assert ("| fm | 1.00e-06 | 2.00e-06 | 2 | 1.00e-09 | 2.00e-09 | 2 |") in text
+    assert "| 2fm | 1.00e-10 *n.v.* | 4.00e-07 | new | 1.00e-13 *n.v.* | 4.00e-10 | new |" in text
+    assert "| fm-f1 | " in text and text.count("| - |") >= 6  # no sidebands in either run
+    assert ("- y1: with the TVMS on, 2fm becomes visible; its fm line is 2 x the "
+            "constant-stiffness one.") in text
 
 
 def _registry(tmp: Path, m: Path, off: Path, on: Path, fig: Path) -> Path:
@@ -83,7 +86,7 @@ def test_beyond_page_has_sections_findings_and_figures(tmp_path: Path) -> None:
     fig = tmp_path / "figs" / "tvms_wave.png"
     fig.parent.mkdir()
     fig.write_bytes(PNG)
-    reg = _registry(tmp_path, _map(tmp_path), _run(tmp_path, "off", 1e-6, 1e-8),
+    reg = _registry(tmp_path, _map(tmp_path), _run(tmp_path, "off", 1e-6, 1e-10),
                     _run(tmp_path, "on", 2e-6, 4e-7), fig)  # fmt: skip
     out = tmp_path / "results"
     beyond.build(reg, out / "beyond.md", out / "beyond.html")
@@ -132,3 +135,33 @@ def test_registry_names_are_unique(tmp_path: Path) -> None:
     p.write_text(yaml.safe_dump(doc))
     with pytest.raises(beyond.RegistryError, match="twice"):
         beyond.load(p)
+
+
+def test_gallery_previews_the_figures_beyond_the_paper(tmp_path: Path) -> None:
+    from PIL import Image
+
+    from gearpipe import pipeline
+
+    src = []
+    for name in ("fig01_physical_model", "tvms_wave"):
+        p = tmp_path / f"{name}_src.png"
+        Image.new("RGB", (1200, 600), "white").save(p)
+        src.append(p)
+    out = [tmp_path / "g" / "fig01_physical_model.png", tmp_path / "g" / "tvms_wave.png",
+           tmp_path / "g" / "README.md"]  # fmt: skip
+    pipeline.gallery_files(["fig01_physical_model", "tvms_wave"], src, out,
+                           captions={"tvms_wave": "The mesh stiffness wave."})  # fmt: skip
+    index = out[2].read_text()
+    assert index.index("## Figure 1: `fig01_physical_model`") < index.index(
+        "## Beyond the paper") < index.index("### `tvms_wave`")
+    assert "![tvms_wave](tvms_wave.png)" in index and "*The mesh stiffness wave.*" in index
+    with Image.open(out[1]) as im:
+        assert im.width == 1000
+
+
+def test_committed_gallery_has_the_figures_beyond_the_paper() -> None:
+    gallery = Path(beyond.REGISTRY).parents[2] / "docs" / "gallery"
+    index = (gallery / "README.md").read_text()
+    for f in beyond.figures():
+        assert (gallery / f"{f.stem}.png").stat().st_size < 200_000, f.stem
+        assert f"({f.stem}.png)" in index and f.caption in index, f.stem

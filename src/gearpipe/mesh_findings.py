@@ -17,9 +17,10 @@ import xarray as xr
 import yaml
 
 from . import dataset
+from .claims import DEFAULTS
 from .impact_map import REGIMES
 from .lines import frequencies, frequency
-from .measures import fmt, line_amplitude
+from .measures import fmt
 from .spectra import amplitude_spectrum
 
 #: the lines of the TVMS comparison's table: the mesh harmonics and their sidebands, the
@@ -74,36 +75,61 @@ def regime_lines(ds: xr.Dataset) -> list[str]:
     return [*out, ""]
 
 
-def _line_amp(run: xr.Dataset, signal: str, line: str) -> float:
+def _spectrum(run: xr.Dataset, signal: str) -> tuple[np.ndarray, np.ndarray]:
     t = run["time"].values
-    f, a = amplitude_spectrum(run[signal].values, 1.0 / float(np.median(np.diff(t))), "hann")
-    return line_amplitude(f, a, frequency(line, frequencies(run)))[0]
+    return amplitude_spectrum(run[signal].values, 1.0 / float(np.median(np.diff(t))), "hann")
+
+
+def line_amp(freq: np.ndarray, amp: np.ndarray, f0: float) -> float:
+    """Largest amplitude within 1.5 bins of ``f0``: narrower than the claims' tolerance
+    (0.5 % of the frequency), so that the sidebands k fm +- f1 stay apart from k fm."""
+    sel = np.abs(freq - f0) <= 1.5 * float(freq[1] - freq[0])
+    return float(amp[sel].max()) if sel.any() else float("nan")
 
 
 def tvms_lines(off: xr.Dataset, on: xr.Dataset) -> list[str]:
-    """Markdown: the contact ratio in use and the mesh lines with the TVMS off and on."""
+    """Markdown: the contact ratio in use and the mesh lines with the TVMS off and on; a
+    line is visible at :data:`gearpipe.claims.DEFAULTS` ``min_rel`` of the spectrum's
+    largest line (the claims' threshold)."""
     derived = yaml.safe_load(str(on.attrs.get("derived", "{}"))) or {}
     eps = derived.get("contact_ratio")
+    min_rel = float(DEFAULTS["min_rel"])
     out = ["**Time-varying mesh stiffness.** The base case with the rectangular TVMS"
            + (f" (contact ratio {float(eps):.4f}, from the run's derived attributes)"
               if eps is not None else "")
            + " beside the constant mesh stiffness: amplitudes of the mesh lines in the Hann "
-           "spectrum of each run's kept window (m, rad).", ""]  # fmt: skip
+           f"spectrum of each run's kept window (m, rad); *n.v.*: not visible (below "
+           f"{100 * min_rel:.2g} % of the spectrum's largest line).", ""]  # fmt: skip
     head = "| line | " + " | ".join(f"{s} off | {s} on | on/off" for s in SIGNALS) + " |"
     out += [head, "|---|" + "---|---|---|" * len(SIGNALS)]
-    ratios: dict[str, list[float]] = {s: [] for s in SIGNALS}
+    new: dict[str, list[str]] = {s: [] for s in SIGNALS}
+    fm_ratio: dict[str, float] = {}
+    spectra = {(k, s): _spectrum(ds, s) for k, ds in (("off", off), ("on", on)) for s in SIGNALS}
     for line in MESH_LINES:
         cells = []
         for s in SIGNALS:
-            a, b = _line_amp(off, s, line), _line_amp(on, s, line)
-            r = b / a if a > 0 else float("inf")
-            ratios[s].append(r)
-            cells.append(f"{fmt(a)} | {fmt(b)} | {r:.3g}")
+            vals, seen = [], []
+            for k, ds in (("off", off), ("on", on)):
+                f, a = spectra[(k, s)]
+                v = line_amp(f, a, frequency(line, frequencies(ds)))
+                vals.append(v)
+                seen.append(v >= min_rel * float(a[f > 0].max()))
+            r = vals[1] / vals[0] if seen[0] and vals[0] > 0 else None
+            if line == "fm" and r is not None:
+                fm_ratio[s] = r
+            if seen[1] and not seen[0]:
+                new[s].append(line)
+            ratio = fmt(r) if r else "new" if seen[1] else "-"
+            cells.append(" | ".join(fmt(v) + ("" if ok else " *n.v.*")
+                                    for v, ok in zip(vals, seen)) + f" | {ratio}")
         out.append(f"| {line} | " + " | ".join(cells) + " |")
-    out += ["", "With the TVMS on, " + "; ".join(
-        f"the 2fm line of {s} is {ratios[s][1]:.3g} x and the fm line {ratios[s][0]:.3g} x "
-        "its constant-stiffness value" for s in SIGNALS) + ".", ""]  # fmt: skip
-    return out
+    out.append("")
+    for s in SIGNALS:
+        shown = ", ".join(new[s]) if new[s] else "no mesh line"
+        fm = f"; its fm line is {fm_ratio[s]:.3g} x the constant-stiffness one" if s in fm_ratio \
+            else ""  # fmt: skip
+        out.append(f"- {s}: with the TVMS on, {shown} becomes visible{fm}.")
+    return [*out, ""]
 
 
 def findings(impact_map: str | PathLike, tvms_off: str | PathLike,
