@@ -60,7 +60,7 @@ def test_mesh_findings_are_the_data(tmp_path: Path) -> None:
     assert "| double-sided | 2 | 800-1000 | 40.0-40.0 | 0.200 |" in text
     assert "| single-sided | 6 | 400-1000 | 26.7-40.0 | 0.100 |" in text
     assert "At zero backlash 100 % of the speeds have no impact" in text
-    assert "Impacts start at a backlash of 26.7 um" in text
+    assert "Impacts start at 26.7 um at every speed that has them; 4 of 5 speeds" in text
     assert "3.5 x the static Td/rb1, at n1 = 1000 r/min and backlash 40.0 um" in text
     assert "contact ratio 1.6712" in text
     # fm and 2fm (Hann window, line on a bin: the amplitude itself), off | on | on/off for

@@ -63,10 +63,11 @@ def regime_lines(ds: xr.Dataset) -> list[str]:
     impact = regime > 0
     if impact.any():
         first = [float(bl[np.argmax(impact[i])]) for i in range(n1.size) if impact[i].any()]
-        out.append(f"Impacts start at a backlash of {min(first) * 1e6:.1f} um "
-                   f"(smallest over the speeds) to {max(first) * 1e6:.1f} um (largest); "
-                   f"{int(impact.any(axis=1).sum())} of {n1.size} speeds have impacts somewhere "
-                   "on the grid.")  # fmt: skip
+        where = (f"at {min(first) * 1e6:.1f} um at every speed that has them" if
+                 min(first) == max(first) else f"between {min(first) * 1e6:.1f} um and "
+                 f"{max(first) * 1e6:.1f} um depending on the speed")  # fmt: skip
+        out.append(f"Impacts start {where}; {int(impact.any(axis=1).sum())} of {n1.size} "
+                   "speeds have impacts somewhere on the grid.")  # fmt: skip
     if "Fm_peak_ratio" in ds:
         r = ds["Fm_peak_ratio"].values
         i, j = np.unravel_index(int(np.argmax(r)), r.shape)
@@ -78,6 +79,11 @@ def regime_lines(ds: xr.Dataset) -> list[str]:
 def _spectrum(run: xr.Dataset, signal: str) -> tuple[np.ndarray, np.ndarray]:
     t = run["time"].values
     return amplitude_spectrum(run[signal].values, 1.0 / float(np.median(np.diff(t))), "hann")
+
+
+def _resolution(run: xr.Dataset) -> float:
+    t = run["time"].values
+    return 1.0 / (t.size * float(np.median(np.diff(t))))
 
 
 def line_amp(freq: np.ndarray, amp: np.ndarray, f0: float) -> float:
@@ -99,13 +105,21 @@ def tvms_lines(off: xr.Dataset, on: xr.Dataset) -> list[str]:
               if eps is not None else "")
            + " beside the constant mesh stiffness: amplitudes of the mesh lines in the Hann "
            f"spectrum of each run's kept window (m, rad); *n.v.*: not visible (below "
-           f"{100 * min_rel:.2g} % of the spectrum's largest line).", ""]  # fmt: skip
+           f"{100 * min_rel:.2g} % of the spectrum's largest line); *n.r.*: not resolved "
+           f"(within two bins of another line; resolution {_resolution(on):.3g} Hz).",
+           ""]  # fmt: skip
     head = "| line | " + " | ".join(f"{s} off | {s} on | on/off" for s in SIGNALS) + " |"
     out += [head, "|---|" + "---|---|---|" * len(SIGNALS)]
     new: dict[str, list[str]] = {s: [] for s in SIGNALS}
     fm_ratio: dict[str, float] = {}
     spectra = {(k, s): _spectrum(ds, s) for k, ds in (("off", off), ("on", on)) for s in SIGNALS}
+    at = {line: frequency(line, frequencies(on)) for line in MESH_LINES}
+    df = float(np.diff(spectra[("on", SIGNALS[0])][0][:2])[0])
     for line in MESH_LINES:
+        gap = min(abs(at[line] - f) for k, f in at.items() if k != line)
+        if gap < 2 * df:  # inside the Hann main lobe of a neighbour: not resolved
+            out.append(f"| {line} | " + " | ".join("n.r. | n.r. | -" for _ in SIGNALS) + " |")
+            continue
         cells = []
         for s in SIGNALS:
             vals, seen = [], []
@@ -128,7 +142,8 @@ def tvms_lines(off: xr.Dataset, on: xr.Dataset) -> list[str]:
         shown = ", ".join(new[s]) if new[s] else "no mesh line"
         fm = f"; its fm line is {fm_ratio[s]:.3g} x the constant-stiffness one" if s in fm_ratio \
             else ""  # fmt: skip
-        out.append(f"- {s}: with the TVMS on, {shown} becomes visible{fm}.")
+        verb = "become" if len(new[s]) > 1 else "becomes"
+        out.append(f"- {s}: with the TVMS on, {shown} {verb} visible{fm}.")
     return [*out, ""]
 
 
