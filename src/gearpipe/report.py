@@ -328,7 +328,7 @@ def build(claims: Path, runs: Mapping[str, Path], spectra: Mapping[str, Path],
     figs = {k: Path(v) for k, v in figures.items()}
     md = _markdown(results, claim_list, data, figs, markdown.parent.resolve(), claims)
     if beyond is not None:
-        md += "\n" + "\n".join(pointer(load_beyond(beyond))) + "\n"
+        md = md.rstrip("\n") + "\n\n" + "\n".join(pointer(load_beyond(beyond))) + "\n"
     write_text(markdown, md)
     write_text(html, html_from_markdown(md, figs, markdown.parent.resolve()))
 
