@@ -31,17 +31,19 @@ sections:
       - path: results/mesh/impact_map.png
         caption: "Impact regimes of the mesh with backlash over n1 x backlash (no impact,
           single-sided, double-sided), and the time fractions apart and on the back flank."
-# When their branches land, for example:
+# On main now (rules in workflow/rules/modal.smk and runup.smk); to wire them, uncomment and
+# make their previews (`snakemake -j2 gallery`; tests/test_report_beyond.py checks them):
 #  - name: modes
 #    title: "Modes and Campbell diagram"
-#    target: "rules `modes`, `campbell`"
+#    target: "rules `modal_modes`, `modal_campbell` (workflow/rules/modal.smk)"
 #    findings: gearpipe.campbell.findings
 #    data: [results/modal/modes.nc, results/modal/campbell.nc]
 #    figures:
+#      - {path: results/figures/mode_shapes.png, caption: "..."}
 #      - {path: results/figures/campbell_diagram.png, caption: "..."}
 #  - name: runup
 #    title: "Run-up 200-1000 r/min"
-#    target: "rule `runup`"
+#    target: "rule `runup` (workflow/rules/runup.smk)"
 #    findings: gearpipe.runup.findings
 #    data: [results/dynamics/runup.nc]
 #    figures:
