@@ -96,8 +96,13 @@ def check_output(output: str) -> None:
         raise bad(f"cannot create {str(folder)!r}: {str(existing)!r} is not writable")
 
 
-def run(cfg: DictConfig | Mapping[str, Any]) -> xr.Dataset:
+def run(cfg: DictConfig | Mapping[str, Any],
+        initial_state: np.ndarray | None = None) -> xr.Dataset:
     """Simulate one configuration and return its Dataset (nothing is written).
+
+    ``initial_state`` (32 values: q in m and rad, then q' in m/s and rad/s) replaces the
+    default start, the static equilibrium at rest (a continuation sweep starts each point
+    from the previous one's final state, ``gearpipe.continuation``).
 
     Besides the time series, the Dataset holds the static equilibrium ``<name>_static``
     (m, rad), the rigid-body mode ``rigid_body_mode_<theta>`` and the rigid-body component
@@ -113,6 +118,8 @@ def run(cfg: DictConfig | Mapping[str, Any]) -> xr.Dataset:
     d = derive(model)
     grid = Grid.from_solver(solver["dt"], solver["t_end"], solver["t_keep"], solver["save_every"])
     s0 = np.concatenate([q0, np.zeros(K.NDOF)])
+    if initial_state is not None:
+        s0 = np.array(initial_state, dtype=float).reshape(K.NSTATE)
     factor = float(solver["divergence_factor"])
     guard = Guard.around_equilibrium(q0, p, factor)
     t0 = time.perf_counter()
@@ -146,6 +153,8 @@ def run(cfg: DictConfig | Mapping[str, Any]) -> xr.Dataset:
         + ("" if controlled else "(torsional rigid-body rotation removed) ")
         + "by more than divergence_factor x static_scale_m (angles: over their base radius)",
     }
+    if initial_state is not None:
+        extra["initial_state"] = "given by the caller (initial_state of simulate.run)"
     ds = dataset.build(times, states, forces, config, to_yaml(config), d, extra)
     # static equilibrium, rigid-body mode and component: what consumers would recompute
     scales = coordinate_scales(q0, p)
