@@ -15,4 +15,6 @@ lines: 4              # the quasi-periodic test: the share of the section sequen
 line_halfwidth: 2     # (Hann window, mean removed) in the `lines` strongest spectral peaks,
                       # each +- line_halfwidth bins (the Hann main lobe)
 quasi_periodic_min: 0.9   # share >= this: discrete spectrum, quasi-periodic
-chaotic_max: 0.7          # share <= this: broadband spectrum, chaotic; between: unresolved
+chaotic_max: 0.8          # share <= this: broadband spectrum, chaotic; between: unresolved
+                          # (white noise: 0.5 at 80 sections, the logistic map at r = 4:
+                          # 0.55-0.75; an irrational rotation with 3 harmonics: 0.9995)

@@ -22,6 +22,7 @@ import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -78,20 +79,24 @@ class Jumps:
     intervals: list[tuple[float, float]]
     up: list[tuple[float, float, float]]
     down: list[tuple[float, float, float]]
+    isolated: list[float] = field(default_factory=list)
 
 
-def jumps(values: np.ndarray, a_up: np.ndarray, a_down: np.ndarray, tol: float) -> Jumps:
+def jumps(values: np.ndarray, a_up: np.ndarray, a_down: np.ndarray, tol: float,
+          min_points: int = 1) -> Jumps:  # fmt: skip
     """The hysteresis of amplitudes ``a_up`` and ``a_down``, both on increasing ``values``.
 
     A point is multi-valued when |a_up - a_down| > tol (max - min of both); each contiguous
-    run of them is an interval [v_i0, v_i1]. The upward sweep leaves it by a jump between
+    run of at least ``min_points`` of them is an interval [v_i0, v_i1] (shorter runs are
+    isolated differences, e.g. of a motion that is not periodic, listed in ``isolated``, not
+    hysteresis). The upward sweep leaves an interval by a jump between
     v_i1 and v_i1+1, the downward one between v_i0 and v_i0-1 (where the interval touches an
     end of the sweep, there is no jump on that side: the branch was not seen to end).
     """
     v, up, dn = (np.asarray(a, dtype=float) for a in (values, a_up, a_down))
     span = max(np.nanmax(up), np.nanmax(dn)) - min(np.nanmin(up), np.nanmin(dn))
     multi = np.abs(up - dn) > tol * span
-    intervals, j_up, j_dn = [], [], []
+    intervals, j_up, j_dn, isolated = [], [], [], []
     i = 0
     while i < v.size:
         if not multi[i]:
@@ -101,6 +106,10 @@ def jumps(values: np.ndarray, a_up: np.ndarray, a_down: np.ndarray, tol: float) 
         while i + 1 < v.size and multi[i + 1]:
             i += 1
         i1 = i
+        if i1 - i0 + 1 < min_points:
+            isolated.extend(float(x) for x in v[i0 : i1 + 1])
+            i += 1
+            continue
         intervals.append((float(v[i0]), float(v[i1])))
         if i1 + 1 < v.size:
             j_up.append((0.5 * (v[i1] + v[i1 + 1]), float(up[i1]), float(up[i1 + 1])))
@@ -108,7 +117,7 @@ def jumps(values: np.ndarray, a_up: np.ndarray, a_down: np.ndarray, tol: float) 
             j_dn.append((0.5 * (v[i0] + v[i0 - 1]), float(dn[i0]), float(dn[i0 - 1])))
         i += 1
     return Jumps(intervals, [tuple(map(float, j)) for j in j_up],
-                 [tuple(map(float, j)) for j in j_dn])  # fmt: skip
+                 [tuple(map(float, j)) for j in j_dn], isolated)  # fmt: skip
 
 
 # --- the Duffing oscillator: the test case with a closed form -------------------------------
@@ -269,8 +278,8 @@ class GearStepper:
 
 
 def dataset(values: np.ndarray, up: Sequence[Step], down: Sequence[Step], axis: str,
-            units: Mapping[str, str], tol: float,
-            attrs: Mapping[str, Any]) -> xr.Dataset:  # fmt: skip
+            units: Mapping[str, str], tol: float, attrs: Mapping[str, Any],
+            min_points: int = 1) -> xr.Dataset:  # fmt: skip
     """An up/down sweep as a Dataset: ``amplitude_<name>`` (dims direction, ``axis``), the
     multi-valued mask and, per amplitude, the jump values (attributes and variables)."""
     v = np.sort(np.asarray(values, dtype=float))
@@ -281,10 +290,16 @@ def dataset(values: np.ndarray, up: Sequence[Step], down: Sequence[Step], axis: 
         a = np.array([[s.amplitude[n] for s in up], [s.amplitude[n] for s in dn]])
         data[f"amplitude_{n}"] = (("direction", axis), a, {
             "units": units[n], "long_name": f"peak-to-peak of {n} over the measuring window"})
-        j = jumps(v, a[0], a[1], tol)
-        data[f"multivalued_{n}"] = ((axis,), np.abs(a[0] - a[1]) > tol * (a.max() - a.min()), {
+        j = jumps(v, a[0], a[1], tol, min_points)
+        inside = np.zeros(v.size, bool)
+        for lo, hi in j.intervals:
+            inside |= (v >= lo) & (v <= hi)
+        data[f"multivalued_{n}"] = ((axis,), inside, {
             "units": "1", "long_name": f"up and down sweeps differ in {n} by more than "
-            f"{tol:g} of its range"})  # fmt: skip
+            f"{tol:g} of its range, over at least {min_points} consecutive points"})
+        data[f"isolated_{n}"] = ((f"isolated_{n}",), np.array(j.isolated), {
+            "units": attrs.get("axis_units", ""), "long_name": f"{axis} where up and down "
+            f"differ in {n} at fewer than {min_points} consecutive points (not hysteresis)"})
         for side, js in (("up", j.up), ("down", j.down)):
             data[f"jump_{side}_{n}"] = ((f"jump_{side}_{n}",), np.array([x[0] for x in js]), {
                 "units": attrs.get("axis_units", ""), "long_name": f"{axis} of the jumps of "
@@ -295,4 +310,67 @@ def dataset(values: np.ndarray, up: Sequence[Step], down: Sequence[Step], axis: 
                             "previous point's final state)"})}  # fmt: skip
     out = xr.Dataset(data, coords=coords, attrs=dict(attrs))
     out.attrs["multivalued_tol"] = tol
+    out.attrs["multivalued_min_points"] = min_points
     return out
+
+
+# --- the pipeline's sweeps (conf/dynamics/continuation.yaml) --------------------------------
+
+
+def spec() -> dict[str, Any]:
+    """``conf/dynamics/continuation.yaml``."""
+    import yaml
+
+    from .config import CONF_DIR
+
+    return yaml.safe_load((CONF_DIR / "dynamics" / "continuation.yaml").read_text())
+
+
+def sweep_values(v: Mapping[str, Any]) -> np.ndarray:
+    """``start``, ``start + step``, ... up to ``stop`` (included)."""
+    start, stop, step = float(v["start"]), float(v["stop"]), float(v["step"])
+    if not (step > 0 and stop > start):
+        raise ValueError(f"continuation values {dict(v)!r}: need stop > start and step > 0")
+    return start + step * np.arange(round((stop - start) / step) + 1)
+
+
+def gear_sweep(name: str, overrides: Sequence[str] = ()) -> xr.Dataset:
+    """Run the up/down sweep ``name`` of ``conf/dynamics/continuation.yaml``."""
+    import yaml
+
+    from . import __version__, experiments
+
+    s = spec()
+    if name not in s["sweeps"]:
+        raise ValueError(f"continuation sweep {name!r}: not in conf/dynamics/continuation.yaml")
+    sw = s["sweeps"][name]
+    point = experiments.points(sw["experiment"], [*overrides, *sw.get("overrides", [])])[0]
+    cfg = experiments.config(point)
+    stepper = GearStepper(cfg, key=s["key"], periods=int(s["periods"]),
+                          measure=int(s["measure"]), names=tuple(s["names"]))  # fmt: skip
+    v = sweep_values(sw["values"])
+    up, down = up_down(stepper, v)
+    units = {n: "m" for n in s["names"]}
+    axis = s["key"].split(".")[-1]
+    attrs = {"axis_units": s["units"], "sweep": name,
+             "definition": yaml.safe_dump({k: s[k] for k in s if k != "sweeps"} | {name: sw}),
+             "overrides": yaml.safe_dump(list(overrides)), "gearpipe_version": __version__,
+             "base_configuration": yaml.safe_dump(cfg, sort_keys=False),
+             "gamma0_m": float(cfg["model"]["bearing1"]["gamma0"]),
+             "backlash_m": float(cfg["model"]["mesh"].get("backlash", 0.0))}  # fmt: skip
+    ds = dataset(v, up, down, axis, units, float(s["tol"]), attrs, int(s["min_points"]))
+    ds["forcing_period"] = ((axis,), np.array([st.info["forcing_period_s"] for st in up]), {
+        "units": "s", "long_name": "common period of the excitations (each point runs "
+        f"{s['periods']} of them)"})  # fmt: skip
+    for n in s["names"]:
+        a = ds[f"amplitude_{n}"].values
+        ds[f"amplitude_{n}"].attrs["max_relative_difference"] = float(
+            np.max(np.abs(a[0] - a[1])) / (a.max() - a.min()))
+    return ds
+
+
+def sweep_file(name: str, overrides: Sequence[str], output: str | Path) -> None:
+    """Rule ``continuation``: run sweep ``name`` and write its Dataset."""
+    from . import dataset as D
+
+    D.write(gear_sweep(name, overrides), output)

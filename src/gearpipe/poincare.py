@@ -33,6 +33,22 @@ def hermite(t: np.ndarray, y: np.ndarray, dy: np.ndarray, at: np.ndarray) -> np.
     return h00 * y[i] + h10 * h * dy[i] + h01 * y[i + 1] + h11 * h * dy[i + 1]
 
 
+def hermite_rate(t: np.ndarray, y: np.ndarray, dy: np.ndarray, at: np.ndarray) -> np.ndarray:
+    """The time derivative of :func:`hermite`'s interpolant at ``at`` (units of ``y`` per
+    second): the rate at the section, O(h^3) (exact for cubics)."""
+    t, y, dy, at = (np.asarray(a, dtype=float) for a in (t, y, dy, at))
+    if at.size and (at.min() < t[0] or at.max() > t[-1]):
+        raise ValueError("hermite: sample times outside the stored window")
+    i = np.clip(np.searchsorted(t, at, side="right") - 1, 0, t.size - 2)
+    h = t[i + 1] - t[i]
+    s = (at - t[i]) / h
+    d00 = 6 * s * (s - 1) / h
+    d10 = (1 - s) * (1 - 3 * s)
+    d01 = -d00
+    d11 = s * (3 * s - 2)
+    return d00 * y[i] + d10 * dy[i] + d01 * y[i + 1] + d11 * dy[i + 1]
+
+
 def section_times(t_start: float, t_stop: float, period: float, phase: float = 0.0) -> np.ndarray:
     """The times t_k = k T + phase T (s) inside [t_start, t_stop]."""
     if not period > 0:
@@ -49,18 +65,22 @@ def driven_period(ds: xr.Dataset) -> float:
 
 def sample(ds: xr.Dataset, period: float | None = None, names: Sequence[str] = K.COORDS,
            phase: float = 0.0) -> xr.Dataset:
-    """Poincare section of run ``ds``: every coordinate in ``names`` and its rate at
-    t_k = (k + phase) T inside the stored window; T defaults to one revolution of the driven
-    gear. Dims ``section`` (the sample index k); coordinate ``section_time`` (s)."""
+    """Poincare section of run ``ds``: every coordinate in ``names`` at t_k = (k + phase) T
+    inside the stored window; T defaults to one revolution of the driven gear. A name
+    ``<q>_dot`` gives the rate of q at t_k, the derivative of q's Hermite interpolant
+    (:func:`hermite_rate`; the run stores no accelerations). Dims ``section`` (the sample
+    index k); coordinate ``section_time`` (s)."""
     T = driven_period(ds) if period is None else float(period)
     t = ds["time"].values
     at = section_times(float(t[0]), float(t[-1]), T, phase)
     out: dict[str, tuple] = {}
     for name in names:
-        y, dy = ds[name].values, ds[f"{name}_dot"].values
-        units = ds[name].attrs["units"]
-        out[name] = ("section", hermite(t, y, dy, at),
-                     {"units": units, "long_name": ds[name].attrs["long_name"]
+        rate = name.endswith("_dot") and f"{name}_dot" not in ds
+        q = name.removesuffix("_dot") if rate else name
+        y, dy = ds[q].values, ds[f"{q}_dot"].values
+        value = (hermite_rate if rate else hermite)(t, y, dy, at)
+        out[name] = ("section", value,
+                     {"units": ds[name].attrs["units"], "long_name": ds[name].attrs["long_name"]
                       + " at the Poincare section"})
     coords = {"section_time": ("section", at, {"units": "s", "long_name":
                                                "time of the Poincare section"})}

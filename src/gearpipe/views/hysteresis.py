@@ -1,0 +1,90 @@
+"""Up and down speed sweeps: peak-to-peak amplitudes of x1, y1 and y2 against n1 in both
+directions, one row per sweep (``results/dynamics/hysteresis_<sweep>.nc``), the multi-valued
+intervals shaded and the jumps marked."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+from matplotlib.figure import Figure
+
+from ..figures import style
+
+SHOWN = ("x1", "y1", "y2")
+
+
+def _title(ds: xr.Dataset) -> str:
+    g, b = float(ds.attrs["gamma0_m"]), float(ds.attrs["backlash_m"])
+    return rf"$\gamma_0$ = {1e6 * g:g} um" + (f", backlash {1e6 * b:g} um" if b > 0 else "")
+
+
+def draw(sweeps: Mapping[str, xr.Dataset]) -> Figure:
+    """One row per sweep, one column per amplitude of :data:`SHOWN`."""
+    fig = Figure(figsize=(style.WIDTH, 1.9 * len(sweeps) + 0.6))
+    axes = np.atleast_2d(fig.subplots(len(sweeps), len(SHOWN), squeeze=False))
+    for row, ds in zip(axes, sweeps.values()):
+        v = ds["n1"].values
+        for ax, n in zip(row, SHOWN):
+            a = 1e6 * ds[f"amplitude_{n}"].values
+            ax.plot(v, a[0], "-o", ms=2, color="C0", label="up")
+            ax.plot(v, a[1], "--s", ms=2, mfc="none", color="C3", label="down")
+            multi = ds[f"multivalued_{n}"].values
+            for i in np.flatnonzero(multi):
+                ax.axvspan(v[i] - 0.5 * (v[1] - v[0]), v[i] + 0.5 * (v[1] - v[0]),
+                           color="C1", alpha=0.2, lw=0)  # fmt: skip
+            for side in ("up", "down"):
+                for j in ds[f"jump_{side}_{n}"].values:
+                    ax.axvline(j, color="C1", lw=0.8, ls=":")
+            s = style.SYMBOLS[n]
+            ax.set_ylabel(rf"peak-to-peak ${s}$ (um)")
+            d = float(ds[f"amplitude_{n}"].attrs["max_relative_difference"])
+            ax.set_title(f"{_title(ds)}: max |up - down| = {d:.1e} of range", fontsize=7)
+        row[0].legend(loc="best", fontsize=6)
+    for ax in axes[-1]:
+        ax.set_xlabel(r"$n_1$ (r/min)")
+    fig.tight_layout()
+    return fig
+
+
+def figure_files(paths: Mapping[str, str | Path], outputs: list[str | Path]) -> None:
+    """Rule ``hysteresis_figure``: ``results/figures/hysteresis_speed.{png,pdf}``."""
+    from .. import dataset
+
+    style.save(draw({k: dataset.read(p) for k, p in paths.items()}), outputs)
+
+
+def findings(paths: Mapping[str, str | Path]) -> list[str]:
+    """Markdown lines of the report's "Up and down sweeps" part, from each sweep's file."""
+    from .. import dataset
+
+    lines = ["### Up and down sweeps", "",
+             "![up and down speed sweeps](figures/hysteresis_speed.png)", ""]
+    any_jump = False
+    for path in paths.values():
+        ds = dataset.read(path)
+        v = ds["n1"].values
+        parts = []
+        for n in ds.attrs.get("names_shown", SHOWN):
+            up, dn = ds[f"jump_up_{n}"].values, ds[f"jump_down_{n}"].values
+            d = float(ds[f"amplitude_{n}"].attrs["max_relative_difference"])
+            if up.size or dn.size:
+                any_jump = True
+                parts.append(f"{n} jumps at n1 = "
+                             + ", ".join(f"{x:g}" for x in up) + " r/min going up and "
+                             + ", ".join(f"{x:g}" for x in dn) + " r/min going down")
+            else:
+                parts.append(f"{n} single-valued (up and down differ by at most {d:.1e} of "
+                             "its range)")
+        lines.append(f"- **{_title(ds)}**, n1 = {v[0]:g}-{v[-1]:g} r/min in steps of "
+                     f"{v[1] - v[0]:g}: " + "; ".join(parts) + ".")
+    if not any_jump:
+        lines.append(
+            "- No sweep shows a jump or hysteresis: in this model, with the paper's loads, the "
+            "bearings stay loaded by gravity and the mesh force and the response is "
+            f"single-valued over the range (multi-valued threshold: "
+            f"{float(ds.attrs['multivalued_tol']):g} of the range).")
+    lines.append("")
+    return lines
