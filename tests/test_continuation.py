@@ -66,3 +66,52 @@ def test_forcing_period_of_rational_excitations():
 def test_bad_sweep_values():
     with pytest.raises(ValueError, match="3 distinct"):
         C.up_down(C.DuffingStepper(0.05, 1.0, 0.1), [1.0, 1.0, 1.1])
+
+
+def _base(*overrides):
+    from gearpipe import experiments
+
+    return experiments.config(experiments.points("fig04", list(overrides))[0])
+
+
+def test_simulate_run_from_a_given_state():
+    """initial_state = the default start gives the default run exactly; another state is
+    where the run starts."""
+    from gearpipe import kernel as K
+    from gearpipe import simulate
+
+    cfg = _base("solver.t_end=0.01", "solver.t_keep=0.0")
+    ref = simulate.run(cfg)
+    q0 = np.array([float(ref[f"{n}_static"]) for n in K.COORDS])
+    same = simulate.run(cfg, initial_state=np.concatenate([q0, np.zeros(K.NDOF)]))
+    for n in K.COORDS:
+        assert np.array_equal(ref[n].values, same[n].values)
+    s = np.concatenate([q0, np.zeros(K.NDOF)])
+    s[K.NDOF + K.I_Y1] = 1e-3  # y1' = 1 mm/s at t = 0
+    moved = simulate.run(cfg, initial_state=s)
+    assert moved["y1_dot"].values[0] == pytest.approx(1e-3)
+    assert "given" in moved.attrs["initial_state"]
+
+
+def test_the_gear_stepper_hands_over_a_state_without_rigid_body_drift():
+    """Two points at the same speed: the first runs two forcing periods from the static
+    equilibrium and measures the second; the next, started from its final state, is in that
+    steady state from its start (amplitudes over one period within 1 %), and the state
+    handed over has no torsional rigid-body component."""
+    from gearpipe import kernel as K
+    from gearpipe.equilibrium import static_equilibrium, static_parameters
+    from gearpipe.inertia import rigid_body_projection
+    from gearpipe.params import pack
+
+    cfg = _base()
+    stepper = C.GearStepper(cfg, periods=1, measure=1, names=("x1", "y1", "y2"))
+    first = C.GearStepper(cfg, periods=2, measure=1, names=("x1", "y1", "y2"))(500.0, None)
+    assert first.info["forcing_period_s"] == pytest.approx(36 * 60 / 2000)
+    second = stepper(500.0, first.final_state)
+    for n in ("x1", "y1", "y2"):
+        assert second.amplitude[n] == pytest.approx(first.amplitude[n], rel=1e-2)
+    p = pack(cfg["model"])
+    _, w = rigid_body_projection(static_parameters(p))
+    q0 = static_equilibrium(p)
+    s = second.final_state
+    assert abs(w @ (s[: K.NDOF] - q0)) < 1e-12 and abs(w @ s[K.NDOF :]) < 1e-12
