@@ -84,3 +84,30 @@ def test_bad_definitions_name_the_setting():
         B.spec("nope")
     with pytest.raises(ValueError, match=r"values\.num"):
         B.values({"values": {"start": 0, "stop": 1, "num": 1}})
+
+
+def test_bifurcation_findings_and_figure_from_the_data(tmp_path):
+    from gearpipe import dataset
+    from gearpipe.views import bifurcation as view
+    from gearpipe.views import nonlinear
+
+    def logistic(r, n=100):
+        x, out = 0.3, []
+        for _ in range(2000):
+            x = r * x * (1 - x)
+        for _ in range(n):
+            x = r * x * (1 - x)
+            out.append(1e-6 * x)
+        return np.array(out)
+
+    rs = np.linspace(2.9, 4.0, 12)
+    got = [{"sections": {n: logistic(r) for n in B.NAMES}, "p2p": dict.fromkeys(B.NAMES, 1e-6),
+            "units": dict.fromkeys(B.NAMES, "m"), "f2_Hz": 1.0, "t_keep": 0.0} for r in rs]
+    s = {"sections": 100, "units": "m", "long_name": "x", "transient": 0.0}
+    ds = B.classify_points(B.stack("gamma0", rs * 1e-6, got, s), "gamma0")
+    path = dataset.write(ds, tmp_path / "bifurcation_gamma0.nc")
+    text = "\n".join(nonlinear.bifurcation_findings(path))
+    counts = B.summary(ds, "gamma0")["counts"]
+    assert f"periodic {counts['periodic']}" in text and "12 points" in text
+    view.figure_files(path, "gamma0", [tmp_path / "b.png"])
+    assert (tmp_path / "b.png").stat().st_size > 1000

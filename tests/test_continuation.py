@@ -115,3 +115,28 @@ def test_the_gear_stepper_hands_over_a_state_without_rigid_body_drift():
     q0 = static_equilibrium(p)
     s = second.final_state
     assert abs(w @ (s[: K.NDOF] - q0)) < 1e-12 and abs(w @ s[K.NDOF :]) < 1e-12
+
+
+def test_hysteresis_findings_and_figure_from_the_data(tmp_path):
+    """The report's lines and the figure come from a sweep file: the Duffing sweep stored
+    as a gear sweep would be (the axis named n1)."""
+    from gearpipe import dataset
+    from gearpipe.views import hysteresis, nonlinear
+
+    z, a, f = 0.05, 1.0, 0.1
+    v = np.arange(1.10, 1.30 + 0.0025, 0.005)
+    up, down = C.up_down(C.DuffingStepper(z, a, f), v)
+    for st in (*up, *down):  # the figure shows x1, y1, y2
+        st.amplitude.update(x1=st.amplitude["x"], y1=st.amplitude["x"], y2=st.amplitude["x"])
+    ds = C.dataset(v, up, down, "n1", dict.fromkeys(["x", "x1", "y1", "y2"], "m"), 0.05,
+                   {"axis_units": "rpm", "gamma0_m": 3e-5, "backlash_m": 0.0}, 3)
+    for n in ("x1", "y1", "y2"):
+        a2 = ds[f"amplitude_{n}"].values
+        ds[f"amplitude_{n}"].attrs["max_relative_difference"] = float(
+            np.abs(a2[0] - a2[1]).max() / np.ptp(a2))
+    path = dataset.write(ds, tmp_path / "hysteresis_duffing.nc")
+    lines = nonlinear.hysteresis_findings(path)
+    (w_up,) = ds["jump_up_x1"].values
+    assert any(f"{w_up:g} r/min going up" in line for line in lines)
+    hysteresis.figure_files({"duffing": path}, [tmp_path / "h.png"])
+    assert (tmp_path / "h.png").stat().st_size > 1000

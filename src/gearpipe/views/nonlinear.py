@@ -32,3 +32,28 @@ def findings(results: str | Path = "results") -> list[str]:
     if sweeps:
         lines += hysteresis.findings(sweeps)
     return lines
+
+
+def orbit_findings(*paths: str | Path) -> list[str]:
+    """"Orbits and Poincare sections" from positional paths, as the report's registry passes
+    them: for each case of :data:`orbits.CASES` in order, its run file then its sections."""
+    from . import orbits
+
+    cases = list(orbits.CASES)
+    if len(paths) != 2 * len(cases):
+        raise ValueError(f"orbit_findings: need {2 * len(cases)} paths (run, sections per case)")
+    return orbits.findings(dict(zip(cases, paths[0::2])), dict(zip(cases, paths[1::2])))
+
+
+def bifurcation_findings(*paths: str | Path) -> list[str]:
+    """"Bifurcation diagrams" from the diagram files (``bifurcation_<axis>.nc``)."""
+    from . import bifurcation
+
+    return bifurcation.findings({Path(p).stem.removeprefix("bifurcation_"): p for p in paths})
+
+
+def hysteresis_findings(*paths: str | Path) -> list[str]:
+    """"Up and down sweeps" from the sweep files (``hysteresis_<sweep>.nc``)."""
+    from . import hysteresis
+
+    return hysteresis.findings({Path(p).stem.removeprefix("hysteresis_"): p for p in paths})
