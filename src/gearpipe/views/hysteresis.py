@@ -16,9 +16,21 @@ from ..figures import style
 SHOWN = ("x1", "y1", "y2")
 
 
-def _title(ds: xr.Dataset) -> str:
+def _title(ds: xr.Dataset, math: bool = True) -> str:
+    """The sweep's clearance and backlash (mathtext for a figure, plain for Markdown), and
+    the load and transmission error where they differ from the paper's."""
+    import yaml
+
     g, b = float(ds.attrs["gamma0_m"]), float(ds.attrs["backlash_m"])
-    return rf"$\gamma_0$ = {1e6 * g:g} um" + (f", backlash {1e6 * b:g} um" if b > 0 else "")
+    gamma = r"$\gamma_0$" if math else "gamma0"
+    out = f"{gamma} = {1e6 * g:g} um" + (f", backlash {1e6 * b:g} um" if b > 0 else "")
+    model = yaml.safe_load(ds.attrs["base_configuration"])["model"] if (
+        "base_configuration" in ds.attrs) else {}
+    if model and float(model["Td"]) != 800.0:
+        out += f", Td = {float(model['Td']):g} N m"
+    if model and float(model["mesh"]["e_r"]) != 3.0e-5:
+        out += f", e_r = {1e6 * float(model['mesh']['e_r']):g} um"
+    return out
 
 
 def draw(sweeps: Mapping[str, xr.Dataset]) -> Figure:
@@ -63,13 +75,17 @@ def findings(paths: Mapping[str, str | Path]) -> list[str]:
     lines = ["### Up and down sweeps", "",
              "![up and down speed sweeps](figures/hysteresis_speed.png)", ""]
     any_jump = False
+    largest = (0.0, "", "")
     for path in paths.values():
         ds = dataset.read(path)
         v = ds["n1"].values
         parts = []
-        for n in ds.attrs.get("names_shown", SHOWN):
+        for n in SHOWN:
             up, dn = ds[f"jump_up_{n}"].values, ds[f"jump_down_{n}"].values
             d = float(ds[f"amplitude_{n}"].attrs["max_relative_difference"])
+            if d > largest[0]:
+                largest = (d, _title(ds, math=False), n)
+            iso = ds[f"isolated_{n}"].values if f"isolated_{n}" in ds else np.array([])
             if up.size or dn.size:
                 any_jump = True
                 parts.append(f"{n} jumps at n1 = "
@@ -78,13 +94,16 @@ def findings(paths: Mapping[str, str | Path]) -> list[str]:
             else:
                 parts.append(f"{n} single-valued (up and down differ by at most {d:.1e} of "
                              "its range)")
-        lines.append(f"- **{_title(ds)}**, n1 = {v[0]:g}-{v[-1]:g} r/min in steps of "
-                     f"{v[1] - v[0]:g}: " + "; ".join(parts) + ".")
+            if iso.size:
+                parts[-1] += (", isolated differences above the threshold at n1 = "
+                              + ", ".join(f"{x:g}" for x in iso) + " r/min")
+        lines.append(f"- **{_title(ds, math=False)}**, n1 = {v[0]:g}-{v[-1]:g} r/min in steps "
+                     f"of {v[1] - v[0]:g}: " + "; ".join(parts) + ".")
     if not any_jump:
         lines.append(
-            "- No sweep shows a jump or hysteresis: in this model, with the paper's loads, the "
-            "bearings stay loaded by gravity and the mesh force and the response is "
-            f"single-valued over the range (multi-valued threshold: "
-            f"{float(ds.attrs['multivalued_tol']):g} of the range).")
+            f"- No sweep shows a jump or hysteresis: the two directions differ by at most "
+            f"{largest[0]:.2g} of the amplitude's range ({largest[2]}, {largest[1]}); "
+            f"multi-valued needs more than {float(ds.attrs['multivalued_tol']):g} at "
+            f"{int(ds.attrs.get('multivalued_min_points', 1))} or more consecutive speeds.")
     lines.append("")
     return lines
