@@ -53,7 +53,9 @@ def draw(sweeps: Mapping[str, xr.Dataset]) -> Figure:
             s = style.SYMBOLS[n]
             ax.set_ylabel(rf"peak-to-peak ${s}$ (um)")
             d = float(ds[f"amplitude_{n}"].attrs["max_relative_difference"])
-            ax.set_title(f"{_title(ds)}: max |up - down| = {d:.1e} of range", fontsize=7)
+            head = f"{_title(ds)}\n" if n == SHOWN[len(SHOWN) // 2] else "\n"
+            ax.set_title(f"{head}max |up - down| = {d:.1e} of the range", fontsize=7)
+            ax.ticklabel_format(axis="x", style="plain", useOffset=False)
         row[0].legend(loc="best", fontsize=6)
     for ax in axes[-1]:
         ax.set_xlabel(r"$n_1$ (r/min)")
