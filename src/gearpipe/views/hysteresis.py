@@ -99,6 +99,16 @@ def findings(paths: Mapping[str, str | Path]) -> list[str]:
             if iso.size:
                 parts[-1] += (", isolated differences above the threshold at n1 = "
                               + ", ".join(f"{x:g}" for x in iso) + " r/min")
+            a = ds[f"amplitude_{n}"].values
+            diff = (a[0] - a[1]) / (a.max() - a.min())
+            tol = float(ds.attrs["multivalued_tol"])
+            above, below = int(np.sum(diff > tol)), int(np.sum(diff < -tol))
+            if above and below:
+                parts[-1] += (f"; the differences beyond {tol:g} have both signs (up above "
+                              f"down at {above} speeds, below at {below}, over "
+                              f"{v[np.abs(diff) > tol].min():g}-{v[np.abs(diff) > tol].max():g}"
+                              " r/min): an irregular response, so a flagged interval there is "
+                              "not clearly a second branch")
         lines.append(f"- **{_title(ds, math=False)}**, n1 = {v[0]:g}-{v[-1]:g} r/min in steps "
                      f"of {v[1] - v[0]:g}: " + "; ".join(parts) + ".")
     if not any_jump:
