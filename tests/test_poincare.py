@@ -65,3 +65,12 @@ def test_a_two_frequency_signal_gives_a_closed_curve():
     assert np.allclose(sec["x_dot"].values, sec["v"].values, atol=1e-4 * a * W2)
     angle = np.angle((sec["x"].values - 1) + 1j * sec["v"].values / W2)
     assert np.histogram(angle, bins=8, range=(-np.pi, np.pi))[0].min() > 0  # a whole curve
+
+
+def test_section_times_stay_inside_the_window_at_rounding_boundaries():
+    """A section time that rounding puts a hair past the last stored sample is left out
+    (it used to make the interpolation refuse the whole run)."""
+    T = 60 / (4 * 358.0)
+    for t_stop in (81 * T * (1 + 1e-12), 81 * T * (1 - 1e-12), 81 * T):
+        at = poincare.section_times(0.0, t_stop, T)
+        assert at.max() <= t_stop and at.size in (81, 82)

@@ -55,7 +55,8 @@ def section_times(t_start: float, t_stop: float, period: float, phase: float = 0
         raise ValueError(f"section period must be positive, got {period!r}")
     k0 = np.ceil((t_start - phase * period) / period - 1e-9)
     k1 = np.floor((t_stop - phase * period) / period + 1e-9)
-    return (np.arange(k0, k1 + 1) + phase) * period
+    at = (np.arange(k0, k1 + 1) + phase) * period
+    return at[(at >= t_start) & (at <= t_stop)]  # the 1e-9 slack never leaves the window
 
 
 def driven_period(ds: xr.Dataset) -> float:
