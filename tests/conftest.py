@@ -1,4 +1,6 @@
-"""Shared fixtures: the base configuration, its packed parameters and equilibrium."""
+"""Shared fixtures: the base configuration, its packed parameters and equilibrium; with
+pytest-xdist (``pytest -n 2``, ``make test``), the kernel compiled once before the workers
+start, and the longest files handed out first."""
 
 from __future__ import annotations
 
@@ -25,3 +27,17 @@ def base_p(base_model: dict[str, Any]) -> np.ndarray:
 @pytest.fixture(scope="session")
 def q_eq(base_p: np.ndarray) -> np.ndarray:
     return static_equilibrium(base_p)
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    """Under ``-n N``, in the controller only: compile the numba kernel (or load it from the
+    cache) once, so the workers load it from the on-disk cache instead of compiling it
+    side by side."""
+    workers = getattr(config.option, "numprocesses", None)
+    if hasattr(config, "workerinput") or not workers:
+        return
+    from gearpipe import simulate
+    from gearpipe.config import job_config, load
+
+    simulate.run(job_config(load(["solver.t_end=0.002", "solver.t_keep=0.001",
+                                  "solver.progress=false"])))  # fmt: skip

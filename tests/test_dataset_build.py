@@ -89,3 +89,13 @@ def test_scalar_coordinates_hold_the_swept_parameters() -> None:
     assert a["fm_Hz"] == pytest.approx(730 * 100 / 60) and a["f1_Hz"] == pytest.approx(730 / 60)
     assert a["f2_Hz"] == pytest.approx(730 / 60 * 100 / 25)
     assert a["Conventions"] == "CF-1.11"
+
+
+@pytest.mark.parametrize("state, separated, back", [(0.0, 1.0, 0.0), (-1.0, 0.0, 1.0),
+                                                    (1.0, 0.0, 0.0)])  # fmt: skip
+def test_contact_fractions_of_a_single_sample(state: float, separated: float, back: float
+                                              ) -> None:  # fmt: skip
+    """One stored sample: each fraction is 0 or 1."""
+    ds, _, _ = synthetic(["model.mesh.backlash=1e-5"], np.array([state]))
+    assert ds.attrs["mesh_separated_fraction"] == separated
+    assert ds.attrs["mesh_back_contact_fraction"] == back
