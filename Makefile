@@ -33,17 +33,20 @@ figures: $(STAMP)
 gallery: $(STAMP)
 	$(VENV)/bin/snakemake -j$(JOBS) gallery
 
+# pytest-xdist workers (whole files per worker, tests/conftest.py warms numba first);
+# TEST_JOBS=0 runs the suite in the pytest process itself
+TEST_JOBS ?= 2
 test: $(STAMP)
 	$(PY) -m pip check
 	$(VENV)/bin/ruff check src tests benchmarks workflow/scripts
-	$(PY) -m pytest
+	$(PY) -m pytest -n $(TEST_JOBS)
 	$(VENV)/bin/snakemake -n figures --quiet rules
 
 # Between edits: ruff and the suite without the slow and the Snakemake tests (about a
 # minute on 2 cores; `make test` stays the whole suite).
 test-fast: $(STAMP)
 	$(VENV)/bin/ruff check src tests benchmarks workflow/scripts
-	$(PY) -m pytest -q -m "not slow and not workflow"
+	$(PY) -m pytest -q -n $(TEST_JOBS) -m "not slow and not workflow"
 
 # Mutation testing (mutmut 2.5.1), one module at a time with its own tests, in a scratch
 # copy of the tree: make mutation MODULES="spectra atomic" MUTATION_JOBS=2

@@ -41,3 +41,17 @@ def pytest_configure(config: pytest.Config) -> None:
 
     simulate.run(job_config(load(["solver.t_end=0.002", "solver.t_keep=0.001",
                                   "solver.progress=false"])))  # fmt: skip
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    """On xdist workers: files with Snakemake tests first, then files with slow tests, so
+    the longest files start first and no worker is left alone with one at the end (same
+    order on every worker; a plain run keeps the file order)."""
+    if not hasattr(config, "workerinput"):
+        return
+    weight: dict[object, int] = {}
+    for item in items:
+        marks = {m.name for m in item.iter_markers()}
+        w = 2 if "workflow" in marks else 1 if "slow" in marks else 0
+        weight[item.path] = max(weight.get(item.path, 0), w)
+    items.sort(key=lambda item: -weight[item.path])
