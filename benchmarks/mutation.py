@@ -100,8 +100,8 @@ MODULES: dict[str, tuple[list[str], list[str] | None]] = {
     # kernel mutants run with the JIT off (--jit auto): only tests that stay fast in Python
     "kernel": (["tests/test_rk4_steps.py", "tests/test_kernel.py", "tests/test_bearing.py",
                 "tests/test_oracles.py", "tests/test_lagrangian.py"], None),
-    "equilibrium": (["tests/test_equilibrium.py", "tests/test_oracles.py",
-                     "tests/test_divergence.py", "tests/test_driver.py",
+    "equilibrium": (["tests/test_static_scale.py", "tests/test_equilibrium.py",
+                     "tests/test_oracles.py", "tests/test_divergence.py", "tests/test_driver.py",
                      "tests/test_mesh.py"], None),
     "linear": (["tests/test_linear.py", "tests/test_dynamics.py", "tests/test_cli.py",
                 "tests/test_inertia.py"], None),
