@@ -33,9 +33,10 @@ figures: $(STAMP)
 gallery: $(STAMP)
 	$(VENV)/bin/snakemake -j$(JOBS) gallery
 
-# pytest-xdist workers (whole files per worker, tests/conftest.py warms numba first);
-# TEST_JOBS=0 runs the suite in the pytest process itself
-TEST_JOBS ?= 2
+# pytest-xdist workers: TEST_JOBS=2 runs whole files on two workers (tests/conftest.py
+# warms numba first); 0 (the default until a full -n 2 run has passed on an idle machine)
+# runs the suite in the pytest process itself
+TEST_JOBS ?= 0
 test: $(STAMP)
 	$(PY) -m pip check
 	$(VENV)/bin/ruff check src tests benchmarks workflow/scripts
