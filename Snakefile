@@ -39,3 +39,9 @@ include: "workflow/rules/report.smk"
 include: "workflow/rules/mesh.smk"
 include: "workflow/rules/modal.smk"
 include: "workflow/rules/runup.smk"
+
+
+# On a cluster (profiles/slurm) these run on the login node, not as SLURM jobs: each takes a
+# few seconds (results/benchmarks/, README "SLURM"), less than a SLURM job's two Snakemake
+# start-ups and its queue wait. The runs, spectra and figures go to SLURM.
+localrules: table1, waterfall, report, gallery
