@@ -1,20 +1,22 @@
 """Compare the outputs of two pipeline runs, every variable of every NetCDF file.
 
-    python benchmarks/compare_outputs.py LOCAL_DIR OTHER_DIR [--rtol 0]
+    python benchmarks/compare_outputs.py LOCAL_DIR OTHER_DIR [--rtol 0] [--subset]
 
 Each directory is a Snakemake working directory (its ``results/``). For every NetCDF file
 under ``results/`` (runs, spectra, waterfalls, modal and dynamics data) the two copies must
 hold the same variables and coordinates, with equal values (NaN equal to NaN; ``--rtol``
 allows a relative difference, default 0: bit for bit), equal variable attributes and equal
 global attributes (``history``, the creation time, excepted). Table 1 and the report's
-Markdown must be equal line for line, the figures' PNGs pixel for pixel. Prints one line per
-kind of output (files, variables, values, largest relative difference) and exits non-zero
-if a file is missing on either side or differs.
+Markdown must be equal line for line (timestamps excepted), the figures' PNGs pixel for
+pixel. Prints one line per kind of output (files, variables, values, largest relative
+difference) and exits non-zero if a file is missing on either side (with ``--subset``:
+missing in LOCAL_DIR; OTHER_DIR may hold fewer targets) or differs.
 """
 
 from __future__ import annotations
 
 import argparse
+import re
 import sys
 from collections import defaultdict
 from pathlib import Path
@@ -23,6 +25,8 @@ import numpy as np
 import xarray as xr
 
 IGNORED_GLOBAL_ATTRS = {"history"}  # the creation time of the file
+#: the report's "Generated <time>" stamp: the only text allowed to differ
+TIMESTAMP = re.compile(r"\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d(\.\d+)?([+-]\d\d:\d\d|Z)?")
 
 
 def _rel_diff(a: np.ndarray, b: np.ndarray) -> float:
@@ -87,6 +91,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("other", type=Path)
     p.add_argument("--rtol", type=float, default=0.0,
                    help="largest relative difference allowed (default 0: identical)")
+    p.add_argument("--subset", action="store_true",
+                   help="OTHER_DIR built fewer targets: compare the files it has")
     args = p.parse_args(argv)
     ra, rb = args.local / "results", args.other / "results"
     patterns = ("**/*.nc", "tables/*", "report.md", "figures/*.png")
@@ -94,7 +100,8 @@ def main(argv: list[str] | None = None) -> int:
     files_b = {f.relative_to(rb) for pat in patterns for f in rb.glob(pat)}
     files_a = {f for f in files_a if ".tmp" not in f.parts}
     files_b = {f for f in files_b if ".tmp" not in f.parts}
-    bad: list[str] = [f"missing in {args.other}: {f}" for f in sorted(files_a - files_b)]
+    bad: list[str] = [] if args.subset else [
+        f"missing in {args.other}: {f}" for f in sorted(files_a - files_b)]
     bad += [f"missing in {args.local}: {f}" for f in sorted(files_b - files_a)]
     stats: dict[str, list[float]] = defaultdict(lambda: [0, 0, 0, 0.0])
     for rel in sorted(files_a & files_b):
@@ -113,8 +120,8 @@ def main(argv: list[str] | None = None) -> int:
             if x.shape != y.shape or not np.array_equal(x, y):
                 bad.append(f"{rel}: pixels differ")
         else:
-            la = (ra / rel).read_text().splitlines()
-            lb = (rb / rel).read_text().splitlines()
+            la = TIMESTAMP.sub("<time>", (ra / rel).read_text()).splitlines()
+            lb = TIMESTAMP.sub("<time>", (rb / rel).read_text()).splitlines()
             s[2] += len(la)
             if la != lb:
                 bad.append(f"{rel}: text differs")
@@ -124,8 +131,9 @@ def main(argv: list[str] | None = None) -> int:
     for line in bad:
         print(f"DIFFERENT {line}")
     total = sum(s[0] for s in stats.values())
-    print(f"identical: {'yes' if not bad else 'no'} ({total} files compared, "
-          f"{sum(s[1] for s in stats.values())} NetCDF variables, rtol {args.rtol:g})")
+    verdict = "identical" if args.rtol == 0 else f"equal to rtol {args.rtol:g}"
+    print(f"{verdict}: {'yes' if not bad else 'no'} ({total} files compared, "
+          f"{sum(s[1] for s in stats.values())} NetCDF variables)")
     return 1 if bad or not total else 0
 
 

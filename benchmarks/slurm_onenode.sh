@@ -20,6 +20,7 @@
 #     the users, directories and files it created. Installed Slurm packages make every
 #     Snakemake start about 9 s slower on the machine (the plugin runs `scontrol`).
 # Refuses to run if any of the packages is already installed or a daemon already runs.
+# SLURM_ONENODE_TARGETS="<targets>" replaces the target `figures` in every run.
 # SLURM_ONENODE_LOCAL=<dir> reuses the working directory of a local run made earlier with
 # the same checkout and arguments (step 1 skipped; its wall time is then not measured here).
 # The venv of this checkout (make env) runs both routes; the jobs use the same one.
@@ -34,6 +35,7 @@ PKGS=(slurmctld slurmd slurm-client munge)
 VENV=$REPO/.venv
 TINY=$REPO/conf/pipeline/tiny.yaml
 TIMEOUT=${SLURM_ONENODE_TIMEOUT:-3600}   # seconds for each Snakemake run
+read -r -a TARGETS <<<"${SLURM_ONENODE_TARGETS:-figures}"
 
 say() { printf '[slurm_onenode %s] %s\n' "$(date -u +%H:%M:%S)" "$*"; }
 die() { say "error: $*" >&2; exit 1; }
@@ -117,10 +119,10 @@ if [[ -n ${SLURM_ONENODE_LOCAL:-} ]]; then
     T_LOCAL=nan
     N_LOCAL="(not rerun)"
 else
-    say "local run: snakemake -j$(nproc) figures (tiny) in $LOCAL"
+    say "local run: snakemake -j$(nproc) ${TARGETS[*]} (tiny) in $LOCAL"
     t0=$(date +%s.%N)
     timeout -s INT "$TIMEOUT" "${SNAKE[@]}" --directory "$LOCAL" -j"$(nproc)" "${EXTRA[@]}" \
-        -- figures >"$WORK/local.log" 2>&1 || die "local run failed: $WORK/local.log"
+        -- "${TARGETS[@]}" >"$WORK/local.log" 2>&1 || die "local run failed: $WORK/local.log"
     T_LOCAL=$(echo "$(date +%s.%N) - $t0" | bc)
     N_LOCAL=$(grep -c '^Finished jobid: ' "$WORK/local.log" || true)
 fi
@@ -188,10 +190,10 @@ T_UP=$(echo "$(date +%s.%N) - $t0" | bc)
 say "cluster up in ${T_UP%.*} s ($N_PKGS packages; node localhost, $NCPU CPUs, $MEM MB)"
 
 # --- 3. the SLURM run ----------------------------------------------------------------
-say "SLURM run: snakemake --profile profiles/slurm figures (tiny) in $WORK/slurm"
+say "SLURM run: snakemake --profile profiles/slurm ${TARGETS[*]} (tiny) in $WORK/slurm"
 t0=$(date +%s.%N)
 timeout -s INT "$TIMEOUT" "${SNAKE[@]}" --directory "$WORK/slurm" --profile "$REPO/profiles/slurm" \
-    --slurm-status-command squeue --verbose "${EXTRA[@]}" -- figures >"$WORK/slurm.log" 2>&1 \
+    --slurm-status-command squeue --verbose "${EXTRA[@]}" -- "${TARGETS[@]}" >"$WORK/slurm.log" 2>&1 \
     || die "SLURM run failed: $WORK/slurm.log"
 T_SLURM=$(echo "$(date +%s.%N) - $t0" | bc)
 N_SBATCH=$(grep -c 'sbatch call: ' "$WORK/slurm.log" || true)
@@ -204,15 +206,15 @@ grep -o "sbatch call: .*" "$WORK/slurm.log" | sed -n "s/.*--comment '\?\([^' ]*\
 say "sbatch calls, by CPUs asked:"
 grep -o 'sbatch call: .*' "$WORK/slurm.log" | grep -o -- '--cpus-per-task=[0-9]*' | sort | uniq -c
 say "--cores given to the job steps (their exec lines):"
-grep -o -- "--cores [^ ']*" "$WORK/slurm.log" | sort | uniq -c
+grep -o "sbatch call: .*" "$WORK/slurm.log" | grep -o -- "--cores '\?[a-z0-9]*" | sort | uniq -c
 say "job-step srun lines (SLURM job logs):"
-cat "$WORK"/slurm/.snakemake/slurm_logs/*/*/*.log 2>/dev/null \
+find "$WORK/slurm/.snakemake/slurm_logs" -name '*.log' -exec cat {} + 2>/dev/null \
     | grep -o 'srun -n1 [^ ]* *--cpus-per-task=[0-9]*' | sort | uniq -c || true
 N_FAILED=$(grep -c 'Error in rule\|Error in group' "$WORK/slurm.log" || true)
 
 # --- 4. nothing left to do; the data -------------------------------------------------
 DRY=$(cd "$WORK/slurm" && "${SNAKE[@]}" --directory "$WORK/slurm" --profile "$REPO/profiles/slurm" \
-      --slurm-status-command squeue "${EXTRA[@]}" -n -- figures 2>&1 || true)
+      --slurm-status-command squeue "${EXTRA[@]}" -n -- "${TARGETS[@]}" 2>&1 || true)
 if grep -q 'Nothing to be done' <<<"$DRY"; then NOTHING=yes; else NOTHING=no; fi
 echo "$DRY" > "$WORK/dry-run.log"
 say "comparing every output with the local run"
