@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 import xarray as xr
 
-from gearpipe import __version__, integrity
+from gearpipe import __version__, batch, integrity
 from gearpipe import experiments as E
 from gearpipe.figures import FIGURES
 
@@ -29,8 +29,13 @@ def snakemake(*args: str, cwd: Path, timeout: float = 900) -> subprocess.Complet
     return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, env=env, timeout=timeout)
 
 
+#: the rules of one chunk of runs or spectra (workflow/rules/simulate.smk, spectra.smk)
+CHUNK_RULE = re.compile(r"^(simulate|spectrum)_(" + "|".join(E.names()) + r")_\d+_\d+$")
+
+
 def job_counts(out: str) -> dict[str, int]:
-    """The 'Job stats' table of a dry run: rule -> number of jobs."""
+    """The 'Job stats' table of a dry run: rule -> number of jobs; the chunk rules
+    ``simulate_<experiment>_<first>_<last>`` count as ``simulate`` (``spectrum`` alike)."""
     counts: dict[str, int] = {}
     m = re.search(r"Job stats:\n(.*?)\n\n", out, re.S)
     if m is None:
@@ -38,8 +43,15 @@ def job_counts(out: str) -> dict[str, int]:
     for line in m.group(1).splitlines()[2:]:
         parts = line.split()
         if len(parts) == 2 and parts[1].isdigit() and parts[0] != "total":
-            counts[parts[0]] = int(parts[1])
+            chunk = CHUNK_RULE.match(parts[0])
+            name = chunk.group(1) if chunk else parts[0]
+            counts[name] = counts.get(name, 0) + int(parts[1])
     return counts
+
+
+def n_chunks(experiments: list[str], size: int = 100) -> int:
+    """Chunks of the experiments' points (conf/pipeline/defaults.yaml: 100 a chunk)."""
+    return sum(len(batch.chunks([p.id for p in E.points(e)], size)) for e in experiments)
 
 
 @pytest.mark.workflow
@@ -47,10 +59,11 @@ def test_dry_run_plans_every_output(tmp_path: Path) -> None:
     r = snakemake("-n", "figures", cwd=tmp_path)
     assert r.returncode == 0, r.stdout + r.stderr
     counts = job_counts(r.stdout)
-    n_points = sum(len(E.points(e)) for e in E.names())
-    n_sweeps = sum(1 for e in E.names() if E.sweep_axis(e))
+    paper = [e for e in E.names() if E.store(e) == "full"]  # speed_fine: not in figures
+    n_points = sum(len(E.points(e)) for e in paper)
+    n_sweeps = sum(1 for e in paper if E.sweep_axis(e))
     assert counts["warm_numba"] == 1
-    assert counts["simulate"] == counts["spectrum"] == n_points
+    assert counts["simulate"] == counts["spectrum"] == n_chunks(paper) < n_points
     assert n_points >= 3 + 33 + 11 + 31
     assert counts["waterfall"] == n_sweeps
     assert counts["figure"] == len(FIGURES)
@@ -101,18 +114,18 @@ def test_tiny_pipeline_end_to_end(tiny: Path) -> None:
                 assert {"units", "long_name"} <= set(ds[name].attrs), (f, name)
     with xr.open_dataset(res / "waterfall" / "speed.nc", engine="netcdf4") as w:
         assert list(w.n1.values) == [300.0, 600.0, 900.0] and w.n1.attrs["units"] == "rpm"
-    assert (res / "benchmarks" / "simulate" / "fig04" / "000.tsv").exists()
+    assert (res / "benchmarks" / "simulate" / "fig04" / "000_000.tsv").exists()
     # numba compiled once, in warm_numba: no job wrote to the cache after it
     warm = (res / ".numba_cache" / "warm.txt").stat().st_mtime
     cached = [f for f in (res / ".numba_cache").rglob("*") if f.suffix in (".nbi", ".nbc")]
     assert cached and all(f.stat().st_mtime <= warm for f in cached)
-    assert (res / "logs" / "simulate" / "fig04" / "000.log").read_text().strip()
+    assert (res / "logs" / "simulate" / "fig04" / "000_000.log").read_text().strip()
 
     # right after a full run nothing is left to do
     r = snakemake("-n", "figures", "--configfile", str(TINY), cwd=tmp_path)
     assert r.returncode == 0 and "Nothing to be done" in r.stdout, r.stdout
 
-    # one changed value reruns only what depends on it: one clearance point
+    # one changed value reruns only what depends on it: the chunk of one clearance point
     changed = tmp_path / "changed.yaml"
     changed.write_text(TINY.read_text().replace("1.5e-5\"]", "1.4e-5\"]"))
     r = snakemake("-n", "figures", "--configfile", str(changed), cwd=tmp_path)
@@ -159,9 +172,9 @@ def test_damaged_results_heal_in_one_invocation(tiny: Path) -> None:
     rebuilt = {k for k in after if after[k] != before[k]}
     sweep_figs = {f"results/figures/{f.name}.png" for f in FIGURES
                   if {"speed", "torque"} & set(f.waterfalls)}
-    assert rebuilt == {
-        "results/runs/speed/001.nc", "results/runs/torque/002.nc",
-        "results/spectra/speed/001.nc", "results/spectra/torque/002.nc",
+    chunks = {f"results/{kind}/{e}/{p}.nc" for e in ("speed", "torque") for p in
+              ("000", "001", "002") for kind in ("runs", "spectra")}  # one chunk each
+    assert rebuilt == chunks | {
         "results/waterfall/speed.nc", "results/waterfall/torque.nc", "results/report.md",
     } | sweep_figs, sorted(rebuilt)
     for f in (truncated, garbled):
@@ -195,6 +208,6 @@ def test_failed_job_leaves_no_output(tmp_path: Path) -> None:
     assert r.returncode != 0
     assert not (tmp_path / "results" / "runs" / "fig04" / "000.nc").exists()
     assert not list((tmp_path / "results" / "runs").glob("**/*.nc*"))
-    log = (tmp_path / "results" / "logs" / "simulate" / "fig04" / "000.log").read_text()
+    log = (tmp_path / "results" / "logs" / "simulate" / "fig04" / "000_000.log").read_text()
     assert "diverged" in log or "t =" in log, log
     shutil.rmtree(tmp_path / "results", ignore_errors=True)

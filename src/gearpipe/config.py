@@ -150,6 +150,7 @@ class SpectrumConfig:
 class SweepConfig:
     axis: str | None = None  # dataset coordinate an experiment sweeps (n1, rho1, gamma0):
     #   the waterfall's parameter dimension; null: a single run
+    store: str = "full"  # what each point keeps (gearpipe.storage): full | summary
 
 
 @dataclass

@@ -41,8 +41,9 @@ def names() -> list[str]:
 
 
 @cache
-def _hydra_section(experiment: str | None) -> tuple[dict[str, str], str | None]:
-    """(``hydra.sweeper.params``, ``sweep.axis``) of one experiment file (None: no file)."""
+def _hydra_section(experiment: str | None) -> tuple[dict[str, str], str | None, str]:
+    """(``hydra.sweeper.params``, ``sweep.axis``, ``sweep.store``) of one experiment file
+    (None: no file)."""
     from hydra import compose, initialize_config_dir
 
     overrides = [] if experiment is None else [f"experiment={experiment}"]
@@ -51,7 +52,19 @@ def _hydra_section(experiment: str | None) -> tuple[dict[str, str], str | None]:
     node = cfg.hydra.sweeper.params
     params = {} if node is None else OmegaConf.to_container(node)
     assert isinstance(params, dict)
-    return {str(k): str(v) for k, v in params.items()}, cfg.sweep.axis
+    return {str(k): str(v) for k, v in params.items()}, cfg.sweep.axis, str(cfg.sweep.store)
+
+
+def store(experiment: str) -> str:
+    """What each point of an experiment keeps (``sweep.store``: ``full`` or ``summary``,
+    :mod:`gearpipe.storage`); ValueError naming the file for another value."""
+    from .storage import KINDS
+
+    kind = _hydra_section(experiment)[2]
+    if kind not in KINDS:
+        raise ValueError(f"conf/experiment/{experiment}.yaml: sweep.store={kind!r}: not one "
+                         f"of {list(KINDS)}")
+    return kind
 
 
 def sweep_axis(experiment: str) -> str | None:
@@ -82,7 +95,7 @@ def jobs(overrides: Sequence[str]) -> list[Point]:
     given = parser.parse_overrides(without_hydra(overrides))
     named = [o for o in given if o.key_or_group == "experiment" and not o.is_sweep_override()]
     experiment = str(named[-1].value()) if named else None
-    params, _ = _hydra_section(experiment) if experiment else ({}, None)
+    params = _hydra_section(experiment)[0] if experiment else {}
     lines = [f"{k}={v}" for k, v in params.items()] + [str(o.input_line) for o in given]
     parsed = parser.parse_overrides(lines)
     swept_keys = {o.get_key_element() for o in parsed if o.is_sweep_override()}

@@ -275,7 +275,7 @@ def _bearing(
     acc[ix + 1] = (shaft_y + by - cb * v[ix + 1]) / mb - g
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def rk4_steps(
     s: np.ndarray, i0: int, n_steps: int, dt: float, p: np.ndarray, q_ref: np.ndarray,
     u: np.ndarray, w: np.ndarray, inv_limit: np.ndarray, save_every: int, out: np.ndarray,
@@ -339,7 +339,7 @@ def deviation_exceeded(
     return bad
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def forces(times: np.ndarray, states: np.ndarray, p: np.ndarray) -> np.ndarray:
     """Mesh force F_m (N), ball forces on the four inner rings (N), mesh deflection (m),
     mesh stiffness (N/m) and contact state (1 drive side, 0 separated, -1 back side).

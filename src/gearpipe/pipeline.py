@@ -62,10 +62,11 @@ def spectrum_file(run: PathLike, settings: Mapping[str, Any], output: PathLike) 
 
 
 def waterfall_file(spectra_files: Sequence[PathLike], axis: str, output: PathLike) -> None:
-    """A sweep's spectra stacked along ``axis`` (see :func:`gearpipe.spectra.waterfall`)."""
-    from . import dataset, spectra
+    """A sweep's spectra stacked along ``axis`` (:func:`gearpipe.spectra.waterfall`, from
+    the files one at a time: :func:`gearpipe.stack.waterfall`)."""
+    from . import dataset, stack
 
-    dataset.write(spectra.waterfall([dataset.read(f) for f in spectra_files], axis), output)
+    dataset.write(stack.waterfall(spectra_files, axis), output)
 
 
 def figure_files(name: str, named_inputs: Mapping[str, PathLike], model: Mapping[str, Any],

@@ -9,14 +9,19 @@ from types import SimpleNamespace
 import gearpipe
 import gearpipe.figures
 import gearpipe.params
-from gearpipe import experiments, integrity
+from gearpipe import batch, experiments, integrity
 from gearpipe.config import CONF_DIR
 from gearpipe.provenance import code_inputs
 
-# Snakemake config (--config / --configfile, e.g. conf/pipeline/tiny.yaml):
-#   overrides: Hydra overrides applied to every run (e.g. [solver.t_end=0.3])
-#   sweeps:    per experiment, overrides that replace a sweep's values
-#              (e.g. {speed: [model.n1=200,600]}), exactly as on Hydra's command line
+# Snakemake config (--config / --configfile, e.g. conf/pipeline/tiny.yaml), over the
+# settings of conf/pipeline/defaults.yaml:
+#   overrides:  Hydra overrides applied to every run (e.g. [solver.t_end=0.3])
+#   sweeps:     per experiment, overrides that replace a sweep's values
+#               (e.g. {speed: [model.n1=200,600]}), exactly as on Hydra's command line
+#   chunk_size: points per simulate job; threads: points a job integrates at once
+configfile: str(CONF_DIR / "pipeline" / "defaults.yaml")
+
+
 OVERRIDES = [str(o) for o in config.get("overrides", [])]
 SWEEP_OVERRIDES = {str(k): [str(o) for o in v] for k, v in config.get("sweeps", {}).items()}
 
@@ -25,7 +30,9 @@ NUMBA_CACHE = Path("results/.numba_cache").resolve()
 os.environ.setdefault("NUMBA_CACHE_DIR", str(NUMBA_CACHE))
 # each rule's code= input: the package modules the function its script calls imports,
 # transitively (gearpipe.provenance); editing one reruns the rule (see also VERSION)
-RUN_CODE = code_inputs("gearpipe.pipeline.simulate_point")
+RUN_CODE = code_inputs("gearpipe.batch.simulate_chunk")
+SUMMARY_CODE = code_inputs("gearpipe.batch.simulate_summary_chunk")
+SPECTRUM_CODE = code_inputs("gearpipe.batch.spectrum_chunk")
 VERSION = gearpipe.__version__
 
 
@@ -42,6 +49,17 @@ except gearpipe.params.ConfigError as e:
 SWEEPS = [e for e in EXPERIMENTS if experiments.sweep_axis(e)]
 SINGLE = [e for e in EXPERIMENTS if not experiments.sweep_axis(e)]
 SPECTRUM_SETTINGS = experiments.spectrum_settings(OVERRIDES)
+STORE = {e: experiments.store(e) for e in EXPERIMENTS}  # full | summary (gearpipe.storage)
+try:
+    CHUNK_SIZE, THREADS = int(config["chunk_size"]), int(config["threads"])
+    #: per experiment, its points in chunks of at most CHUNK_SIZE: one simulate job each
+    CHUNKS = {e: batch.chunks(list(POINTS[e]), CHUNK_SIZE) for e in EXPERIMENTS}
+    if THREADS < 1:
+        raise ValueError(f"threads={THREADS}: not a positive integer")
+except (ValueError, TypeError) as e:
+    sys.exit(f"gearpipe: error: {e}")
+#: the chunk of each point: (experiment, point) -> the point ids of its chunk
+CHUNK_OF = {(e, p): ids for e, cs in CHUNKS.items() for ids in cs for p in ids}
 FIGURES = {f.name: f for f in gearpipe.figures.FIGURES}
 
 
@@ -112,9 +130,13 @@ REPORT_INPUTS |= {waterfall_path(s) for s in SWEEPS} | set(FIGURE_FILES[::2])  #
 
 
 def consumers(path):
-    """The result files built directly from ``path`` (the edges of the rules below)."""
+    """The result files built directly from ``path`` (the edges of the rules below): a
+    run's are the spectra of its chunk (one job), a summary run's none (its spectra are
+    written beside it by the same job)."""
     kind, exp = (*Path(path).parts, "", "")[1:3]
-    out = [spectrum_path(exp, Path(path).stem)] if kind == "runs" else []
+    chunk = CHUNK_OF.get((exp, Path(path).stem), [])
+    full = STORE.get(exp) == "full"
+    out = [spectrum_path(exp, p) for p in chunk] if kind == "runs" and full else []
     out += [waterfall_path(exp)] if kind == "spectra" and exp in SWEEPS else []
     for name in FIGURES:
         if path in figure_inputs(SimpleNamespace(figure=name)).values():

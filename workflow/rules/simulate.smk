@@ -1,4 +1,9 @@
-# One simulation per point of every experiment: results/runs/<experiment>/<point>.nc
+# The runs of every experiment, a chunk of points per job: results/runs/<experiment>/<point>.nc
+#
+# A chunk (CHUNK_SIZE points of one experiment, conf/pipeline/defaults.yaml; --config
+# chunk_size=N) is one job, one process: the kernel is loaded once for its points
+# (gearpipe.batch). Each chunk is a rule of its own, simulate_<experiment>_<first>_<last>,
+# whose params hold its points' resolved configurations: editing one point reruns its chunk.
 
 
 rule warm_numba:
@@ -16,22 +21,34 @@ rule warm_numba:
         "../scripts/warm_numba.py"
 
 
-rule simulate:
-    """Static equilibrium, RK4 integration and the self-describing NetCDF of one run."""
-    input:
-        warm="results/.numba_cache/warm.txt",  # not ancient: see docs/decisions.md D11
-        code=RUN_CODE,
-    output:
-        "results/runs/{experiment}/{point}.nc",
-    params:
-        config=point_config,
-        version=VERSION,
-    log:
-        "results/logs/simulate/{experiment}/{point}.log",
-    benchmark:
-        "results/benchmarks/simulate/{experiment}/{point}.tsv"
-    resources:
-        mem_mb=1000,
-        runtime=10,
-    script:
-        "../scripts/simulate.py"
+for _exp, _chunks in CHUNKS.items():
+    for _ids in _chunks:
+        _label = batch.label(_ids)
+        _summary = STORE[_exp] == "summary"
+
+        rule:
+            # Static equilibrium, RK4 integration and the NetCDF of each point of a chunk;
+            # for a summary experiment also the point's spectra (its time series is not kept).
+            name:
+                f"simulate_{_exp}_{_label}"
+            input:
+                warm="results/.numba_cache/warm.txt",  # not ancient: see docs/decisions.md D11
+                code=SUMMARY_CODE if _summary else RUN_CODE,
+            output:
+                runs=[run_path(_exp, p) for p in _ids],
+                spectra=[temp(spectrum_path(_exp, p)) for p in _ids] if _summary else [],
+            params:
+                configs=[experiments.config_yaml(POINTS[_exp][p]) for p in _ids],
+                store=STORE[_exp],
+                settings=SPECTRUM_SETTINGS if _summary else {},
+                version=VERSION,
+            threads: THREADS
+            log:
+                f"results/logs/simulate/{_exp}/{_label}.log",
+            benchmark:
+                f"results/benchmarks/simulate/{_exp}/{_label}.tsv"
+            resources:
+                mem_mb=1000,
+                runtime=lambda wildcards, input, threads, _n=len(_ids): 5 + _n // (20 * threads),
+            script:
+                "../scripts/simulate.py"

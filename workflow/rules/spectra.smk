@@ -1,22 +1,33 @@
-# Amplitude spectra of every run, and the waterfalls (3D spectra) of every sweep.
+# Amplitude spectra of every run, a chunk per job (the chunks of the runs), and the
+# waterfalls (3D spectra) of every sweep. A new spectrum window reruns only these.
+# A summary experiment (sweep.store: summary) keeps no time series: its spectra come from
+# its simulate chunks (temporary files, kept once, in the waterfall).
 
 
-rule spectrum:
-    """One-sided amplitude spectra of the 16 coordinates over the run's kept window."""
-    input:
-        run="results/runs/{experiment}/{point}.nc",
-        code=code_inputs("gearpipe.pipeline.spectrum_file"),
-    output:
-        "results/spectra/{experiment}/{point}.nc",
-    params:
-        settings=SPECTRUM_SETTINGS,
-        version=VERSION,
-    log:
-        "results/logs/spectrum/{experiment}/{point}.log",
-    benchmark:
-        "results/benchmarks/spectrum/{experiment}/{point}.tsv"
-    script:
-        "../scripts/spectrum.py"
+for _exp, _chunks in CHUNKS.items():
+    if STORE[_exp] == "summary":
+        continue
+    for _ids in _chunks:
+        _label = batch.label(_ids)
+
+        rule:
+            # One-sided amplitude spectra of the 16 coordinates over each run's kept window.
+            name:
+                f"spectrum_{_exp}_{_label}"
+            input:
+                runs=[run_path(_exp, p) for p in _ids],
+                code=SPECTRUM_CODE,
+            output:
+                [spectrum_path(_exp, p) for p in _ids],
+            params:
+                settings=SPECTRUM_SETTINGS,
+                version=VERSION,
+            log:
+                f"results/logs/spectrum/{_exp}/{_label}.log",
+            benchmark:
+                f"results/benchmarks/spectrum/{_exp}/{_label}.tsv"
+            script:
+                "../scripts/spectrum.py"
 
 
 rule waterfall:

@@ -1,5 +1,12 @@
-"""Rule simulate: one run from the resolved configuration in the rule's params."""
-from gearpipe import pipeline
+"""Rules simulate_<experiment>_<chunk>: the points of a chunk in one process (gearpipe.batch);
+for a summary experiment (sweep.store: summary) also their spectra."""
+from gearpipe import batch, pipeline
 
 pipeline.start_log(snakemake.log[0])  # noqa: F821 - injected by Snakemake
-pipeline.simulate_point(snakemake.params.config, snakemake.output[0])  # noqa: F821
+params, output = snakemake.params, snakemake.output  # noqa: F821
+if params.store == "summary":
+    batch.simulate_summary_chunk(params.configs, list(output.runs), list(output.spectra),
+                                 params.settings, threads=snakemake.threads)  # noqa: F821
+else:
+    batch.simulate_chunk(params.configs, list(output.runs), params.store,
+                         threads=snakemake.threads)  # noqa: F821

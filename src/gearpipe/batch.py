@@ -1,0 +1,149 @@
+"""Batched runs: a chunk of one experiment's points simulated in one process.
+
+Starting Python and importing xarray, numba and the rest costs a job about 1.5 s, the
+integration of one paper run about 0.1 s: one process per point spends most of its time
+starting. A chunk (``chunk_size`` points of one experiment, ``conf/pipeline/defaults.yaml``)
+is one Snakemake job: it loads the kernel once and simulates its points one after the other,
+or ``threads`` of them at once (the compiled RK4 loop releases the GIL). Every point is
+computed by :func:`gearpipe.simulate.run` from its own resolved configuration, exactly as a
+job of one point computes it, and written to its own file with that configuration in its
+attributes; only the process is shared.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import threading
+import time
+from collections.abc import Callable, Mapping, Sequence
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+from typing import Any
+
+from .atomic import PathLike
+
+log = logging.getLogger("gearpipe.batch")
+
+
+def chunks(ids: Sequence[str], size: int) -> list[list[str]]:
+    """``ids`` in contiguous chunks of at most ``size`` (a positive int), as even as
+    possible: 33 points in chunks of 25 are 17 + 16, not 25 + 8."""
+    if not (isinstance(size, int) and size >= 1):
+        raise ValueError(f"chunk_size={size!r}: not a positive integer")
+    ids = list(ids)
+    if not ids:
+        return []
+    k = math.ceil(len(ids) / size)
+    q, r = divmod(len(ids), k)
+    out, i = [], 0
+    for j in range(k):
+        n = q + (1 if j < r else 0)
+        out.append(ids[i : i + n])
+        i += n
+    return out
+
+
+def label(ids: Sequence[str]) -> str:
+    """The name of a chunk: its first and last point (``"000_016"``)."""
+    return f"{ids[0]}_{ids[-1]}"
+
+
+def _float32(ds: Any) -> Any:
+    """``ds`` with its variables along ``frequency`` stored as float32 (7 significant
+    digits): the spectra of a summary sweep (docs/decisions.md)."""
+    import numpy as np
+
+    return ds.assign({k: v.astype(np.float32) for k, v in ds.data_vars.items()
+                      if "frequency" in v.dims})  # fmt: skip
+
+
+def simulate_chunk(
+    configs: Sequence[str],
+    outputs: Sequence[PathLike],
+    store: str = "full",
+    threads: int = 1,
+    also: tuple[Sequence[PathLike], Callable[[Any], Any]] | None = None,
+) -> list[dict[str, float]]:
+    """Simulate the points whose resolved configurations (YAML) are ``configs`` and write
+    point ``i`` to ``outputs[i]`` as storage kind ``store`` (:mod:`gearpipe.storage`).
+
+    ``threads`` points are integrated at once. ``also = (paths, f)`` writes ``f(run)`` of
+    point ``i`` to ``paths[i]`` too (:func:`simulate_summary_chunk`). If a point fails, the
+    files the chunk wrote are removed and its error is raised with a note naming the
+    point. Returns, per point, the seconds of simulation and of writing.
+    """
+    import yaml
+
+    from . import dataset, storage
+    from . import simulate as sim
+    from .integrity import sidecar
+
+    storage.check_kind(store)
+    if len(configs) != len(outputs) or (also and len(also[0]) != len(outputs)):
+        raise ValueError("simulate_chunk: one output per configuration")
+    lock = threading.Lock()  # HDF5 is not thread-safe: one writer at a time
+    written: list[Path] = []
+
+    def one(i: int) -> dict[str, float]:
+        t0 = time.perf_counter()
+        ds = sim.run(yaml.safe_load(configs[i]))
+        extra = also[1](ds) if also else None
+        kept = storage.kept(ds, store)
+        t1 = time.perf_counter()
+        with lock:
+            written.append(dataset.write(kept, outputs[i]))
+            if also:
+                written.append(dataset.write(extra, also[0][i]))
+        t2 = time.perf_counter()
+        log.info("point %s: simulated in %.3f s, written in %.3f s", outputs[i], t1 - t0, t2 - t1)
+        return {"simulate_s": t1 - t0, "write_s": t2 - t1}
+
+    def guarded(i: int) -> dict[str, float]:
+        try:
+            return one(i)
+        except Exception as e:
+            e.add_note(f"in the point written to {outputs[i]}")
+            raise
+
+    try:
+        if threads <= 1 or len(configs) <= 1:
+            return [guarded(i) for i in range(len(configs))]
+        with ThreadPoolExecutor(max_workers=threads) as pool:
+            return list(pool.map(guarded, range(len(configs))))
+    except BaseException:
+        for path in written:
+            for f in (path, sidecar(path)):
+                f.unlink(missing_ok=True)
+        raise
+
+
+def simulate_summary_chunk(
+    configs: Sequence[str],
+    outputs: Sequence[PathLike],
+    spectra: Sequence[PathLike],
+    settings: Mapping[str, Any],
+    threads: int = 1,
+) -> list[dict[str, float]]:
+    """:func:`simulate_chunk` with ``store="summary"``: the time series is not kept, so the
+    spectra of point ``i`` (:func:`gearpipe.spectra.spectrum` with ``settings``, stored as
+    float32) are written to ``spectra[i]`` by the same job."""
+    from . import spectra as sp
+
+    def spectrum(run: Any) -> Any:
+        return _float32(sp.spectrum(run, settings))
+
+    return simulate_chunk(configs, outputs, "summary", threads, also=(spectra, spectrum))
+
+
+def spectrum_chunk(runs: Sequence[PathLike], settings: Mapping[str, Any],
+                   outputs: Sequence[PathLike]) -> None:
+    """Amplitude spectra (:func:`gearpipe.spectra.spectrum`) of each run of a chunk, one
+    file each, in one process."""
+    from . import dataset
+    from . import spectra as sp
+
+    if len(runs) != len(outputs):
+        raise ValueError("spectrum_chunk: one output per run")
+    for run, out in zip(runs, outputs, strict=True):
+        dataset.write(sp.spectrum(dataset.read(run), settings), out)

@@ -1,0 +1,150 @@
+"""A sweep's spectra stacked from their files, one file in memory at a time.
+
+:func:`gearpipe.spectra.waterfall` stacks Datasets with ``xr.concat``: for the 1001 spectra
+of a fine sweep that takes 40 s and 0.9 GB, holding every spectrum twice. :func:`waterfall`
+gives the same Dataset (``tests/test_batch.py`` checks it is identical) from the files, filling
+preallocated arrays row by row: the result itself is the only large allocation.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import os
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+PathLike = str | os.PathLike[str]
+
+
+def _equivalent(a: Any, b: Any) -> bool:
+    """xarray's attribute equivalence (arrays by value, NaN equal to NaN)."""
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        a, b = np.asarray(a), np.asarray(b)
+        return a.shape == b.shape and bool(np.all((a == b) | (pd_isnull(a) & pd_isnull(b))))
+    if isinstance(a, float) and isinstance(b, float) and np.isnan(a) and np.isnan(b):
+        return True
+    try:
+        return bool(a == b)
+    except ValueError:  # pragma: no cover - sequences compared elementwise
+        return bool(np.all(np.asarray(a) == np.asarray(b)))
+
+
+def pd_isnull(a: np.ndarray) -> np.ndarray:
+    return np.isnan(a) if a.dtype.kind == "f" else np.zeros(a.shape, bool)
+
+
+class _DropConflicts:
+    """``combine_attrs="drop_conflicts"`` of xarray, one set of attributes at a time."""
+
+    def __init__(self) -> None:
+        self.result: dict[str, Any] = {}
+        self.dropped: set[str] = set()
+
+    def add(self, attrs: dict[str, Any]) -> None:
+        self.result.update({k: v for k, v in attrs.items()
+                            if k not in self.result and k not in self.dropped})  # fmt: skip
+        self.result = {k: v for k, v in self.result.items()
+                       if k not in attrs or _equivalent(attrs[k], v)}  # fmt: skip
+        self.dropped |= {k for k in attrs if k not in self.result}
+
+
+def waterfall(paths: Sequence[PathLike], axis: str) -> xr.Dataset:
+    """The waterfall of the spectra files ``paths`` along ``axis``: the Dataset that
+    :func:`gearpipe.spectra.waterfall` gives for ``[dataset.read(p) for p in paths]``."""
+    import yaml
+
+    from . import integrity
+    from . import spectra as sp
+
+    if axis not in sp.AXES:
+        raise ValueError(f"sweep axis {axis!r}: not one of {sorted(sp.AXES)}")
+    if not paths:
+        raise ValueError("a waterfall needs at least one spectrum")
+    members = sp.AXES[axis]
+    n = len(paths)
+    arrays: dict[str, np.ndarray] = {}
+    dims: dict[str, tuple[str, ...]] = {}
+    var_attrs: dict[str, _DropConflicts] = {}
+    attrs = _DropConflicts()
+    scalars: dict[str, list[Any]] = {}
+    coord_attrs: dict[str, dict[str, Any]] = {}
+    values: list[float] = []
+    configs: list[str] = []
+    freq = None
+    ref_attrs: dict[str, Any] = {}
+    for i, path in enumerate(paths):
+        integrity.verify(path)
+        try:
+            with xr.open_dataset(path, engine="netcdf4") as s:
+                s = s.load()
+        except (OSError, RuntimeError) as e:
+            raise integrity.DamagedFileError(path, " ".join(str(e).split())) from None
+        if freq is None:
+            freq = s["frequency"].variable
+        elif s.frequency.size != freq.size or not np.allclose(s.frequency, freq):
+            raise ValueError("the spectra of a sweep must share one frequency grid")
+        v = [float(s[m]) for m in members]
+        if not np.allclose(v, v[0], rtol=1e-12, atol=0):
+            raise ValueError(f"{' and '.join(members)} differ in one run: {v}")
+        values.append(v[0])
+        if i == 0:
+            ref_attrs = dict(s[members[0]].attrs)
+        s = s.drop_vars([m for m in members if m in s.coords])
+        s = s.assign({f: ((), float(s.attrs[f"{f}_Hz"])) for f in sp.FREQUENCY_NAMES})
+        if i == 0:
+            for name, var in s.data_vars.items():
+                arrays[str(name)] = np.empty((n, *var.shape), dtype=var.dtype)
+                dims[str(name)] = (axis, *var.dims)
+                var_attrs[str(name)] = _DropConflicts()
+        elif set(s.data_vars) != set(arrays):
+            raise ValueError(f"{path}: not the variables of the sweep's first spectrum")
+        for name, var in s.data_vars.items():
+            arrays[str(name)][i] = var.values
+            var_attrs[str(name)].add(dict(var.attrs))
+        for name, c in s.coords.items():
+            if c.ndim == 0:
+                scalars.setdefault(str(name), []).append(c.values[()])
+                coord_attrs.setdefault(str(name), dict(c.attrs))
+        attrs.add(dict(s.attrs))
+        configs.append(str(s.attrs["config"]))
+    if len(set(values)) != len(values):
+        raise ValueError(f"two runs of the sweep share {axis} = a value")
+    assert freq is not None
+    data = {k: (dims[k], a, var_attrs[k].result) for k, a in arrays.items()}
+    coords: dict[str, Any] = {axis: (axis, np.array(values)), "frequency": freq}
+    for name, vals in scalars.items():
+        if len(vals) != n:
+            continue  # a coordinate not every run has: xarray's concat would refuse it
+        if all(_equivalent(x, vals[0]) for x in vals):
+            coords[name] = ((), vals[0], coord_attrs[name])
+        else:
+            coords[name] = (axis, np.array(vals), coord_attrs[name])
+    out = xr.Dataset(data, coords=coords, attrs=attrs.result)
+    order = np.argsort(values, kind="stable")
+    if np.any(order != np.arange(n)):
+        out = out.isel({axis: order})
+    out[axis].attrs = {"units": ref_attrs.get("units", "1"),
+                       "long_name": sp._AXIS_LONG.get(axis, ref_attrs.get("long_name", axis))}
+    for f in sp.FREQUENCY_NAMES:
+        out[f].attrs = {"units": "Hz", "long_name": f"derived frequency {f} of each run"}
+        out.attrs.pop(f"{f}_Hz", None)
+    if axis == "n1":  # n2 = n1 z1/z2 = n1 f2/f1
+        n2_attrs = {"units": ref_attrs.get("units", "rpm"), "long_name": "driven speed n1 z1/z2"}
+        n2 = np.round(out[axis].values * out["f2"].values / out["f1"].values, 9)
+        out = out.assign_coords(n2=(axis, n2, n2_attrs))
+    for k in ("config", "derived"):
+        out.attrs.pop(k, None)
+    out.attrs["history"] = f"{_dt.datetime.now(_dt.UTC).isoformat(timespec='seconds')}: " \
+        f"waterfall of {n} spectra by gearpipe {sp.__version__}"
+    out.attrs["title"] = f"Amplitude spectra versus {axis}"
+    out.attrs["sweep_axis"] = axis
+    out.attrs["Conventions"] = sp.CONVENTIONS
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+    docs = [yaml.load(configs[i], Loader=loader) for i in order]
+    out.attrs["configs"] = yaml.safe_dump(docs, sort_keys=False)
+    out.attrs["configs_note"] = f"one YAML document: the list of the runs' resolved "\
+        f"configurations in the order of {axis}; yaml.safe_load(attrs['configs'])[i] is row i"
+    return out
