@@ -101,7 +101,7 @@ def breakdown(k: int, tmp: Path) -> dict[str, float]:
     """Median seconds of each stage of a point, in this process (kernel loaded)."""
     import yaml
 
-    from gearpipe import dataset, kernel, simulate, spectra, storage
+    from gearpipe import batch, dataset, kernel, simulate, spectra, storage
     from gearpipe.integrate import Grid, Guard, rk4
     from gearpipe.linear import modes
 
@@ -127,8 +127,7 @@ def breakdown(k: int, tmp: Path) -> dict[str, float]:
         spec = spectra.spectrum(ds, {"window": "hann", "detrend": True})
         t5 = time.perf_counter()
         dataset.write(storage.summary(ds), tmp / f"b{i}.nc")
-        dataset.write(spec.astype({v: np.float32 for v in spec.data_vars
-                                   if "frequency" in spec[v].dims}), tmp / f"bs{i}.nc")
+        dataset.write(batch._float32(spec), tmp / f"bs{i}.nc")
         t6 = time.perf_counter()
         dataset.write(ds, tmp / f"bf{i}.nc")
         t7 = time.perf_counter()

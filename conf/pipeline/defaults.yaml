@@ -13,3 +13,6 @@ chunk_size: 100
 #   loop releases the GIL). 1 on a workstation, where -j N runs N chunks side by side;
 #   the cores of a cluster job otherwise.
 threads: 1
+# on_request: experiments that `figures` and the report leave out; their targets build them
+#   (snakemake -j2 results/waterfall/speed_fine.nc)
+on_request: [speed_fine]

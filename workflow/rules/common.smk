@@ -46,8 +46,13 @@ try:  # every point's values checked at parse time: a bad one ends the command i
     experiments.validate_points(p for ps in POINTS.values() for p in ps.values())
 except gearpipe.params.ConfigError as e:
     sys.exit(f"gearpipe: error: {e}")
-SWEEPS = [e for e in EXPERIMENTS if experiments.sweep_axis(e)]
-SINGLE = [e for e in EXPERIMENTS if not experiments.sweep_axis(e)]
+#: experiments built only on request (conf/pipeline/defaults.yaml: on_request): no figure,
+#: no line of the report
+ON_REQUEST = [e for e in EXPERIMENTS if e in config.get("on_request", [])]
+#: every sweep (a waterfall each); SWEEPS, SINGLE: those of the figures and the report
+ALL_SWEEPS = [e for e in EXPERIMENTS if experiments.sweep_axis(e)]
+SWEEPS = [e for e in ALL_SWEEPS if e not in ON_REQUEST]
+SINGLE = [e for e in EXPERIMENTS if not experiments.sweep_axis(e) and e not in ON_REQUEST]
 SPECTRUM_SETTINGS = experiments.spectrum_settings(OVERRIDES)
 STORE = {e: experiments.store(e) for e in EXPERIMENTS}  # full | summary (gearpipe.storage)
 try:
@@ -66,7 +71,7 @@ FIGURES = {f.name: f for f in gearpipe.figures.FIGURES}
 
 wildcard_constraints:
     experiment="|".join(EXPERIMENTS),
-    sweep="|".join(SWEEPS) or "(?!)",
+    sweep="|".join(ALL_SWEEPS) or "(?!)",
     point=r"\d\d\d+",
     figure="|".join(FIGURES),
 
@@ -137,7 +142,7 @@ def consumers(path):
     chunk = CHUNK_OF.get((exp, Path(path).stem), [])
     full = STORE.get(exp) == "full"
     out = [spectrum_path(exp, p) for p in chunk] if kind == "runs" and full else []
-    out += [waterfall_path(exp)] if kind == "spectra" and exp in SWEEPS else []
+    out += [waterfall_path(exp)] if kind == "spectra" and exp in ALL_SWEEPS else []
     for name in FIGURES:
         if path in figure_inputs(SimpleNamespace(figure=name)).values():
             out += [f"results/figures/{name}.{ext}" for ext in ("png", "pdf")]

@@ -37,6 +37,8 @@ for _exp, _chunks in CHUNKS.items():
             output:
                 runs=[run_path(_exp, p) for p in _ids],
                 spectra=[temp(spectrum_path(_exp, p)) for p in _ids] if _summary else [],
+                sidecars=[temp(spectrum_path(_exp, p) + ".sha256") for p in _ids]
+                if _summary else [],
             params:
                 configs=[experiments.config_yaml(POINTS[_exp][p]) for p in _ids],
                 store=STORE[_exp],

@@ -34,6 +34,9 @@ rule waterfall:
     """A sweep's spectra stacked along the swept parameter (a real coordinate with units)."""
     input:
         spectra=lambda w: [spectrum_path(w.sweep, p) for p in POINTS[w.sweep]],
+        # a summary sweep's spectra are temporary: their sidecars go with them
+        sidecars=lambda w: [spectrum_path(w.sweep, p) + ".sha256" for p in POINTS[w.sweep]]
+        if STORE[w.sweep] == "summary" else [],
         code=code_inputs("gearpipe.pipeline.waterfall_file"),
     output:
         "results/waterfall/{sweep}.nc",
