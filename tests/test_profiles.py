@@ -64,7 +64,24 @@ def test_slurm_run_settings() -> None:
     assert ns.cores is None
     assert ns.jobs == 100 and ns.local_cores == 1
     assert "cpus_per_task" not in ns.default_resources  # CPUs follow the job's threads
-    assert ns.groups == {"simulate": "point", "spectrum": "point"}
+    # a chunk's simulate and spectrum rules share a group (workflow/rules/*.smk): the
+    # profile names none, since the chunk rules are named per chunk
+    assert not ns.groups
+
+
+def test_a_chunk_runs_and_its_spectra_are_one_group() -> None:
+    """On a cluster a chunk's runs and their spectra go as one SLURM job (group)."""
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--snakefile",
+                          str(SNAKEFILE), "-d", str(SNAKEFILE.parent), "--forceall",
+                          "results/spectra/speed/000.nc"], capture_output=True, text=True,
+                         check=True).stdout
+    group = [line for line in out.splitlines() if "Group job chunk_speed_" in line]
+    assert len(group) == 1, out[-2000:]
+    block = out.split(group[0])[1].split("Group job")[0]
+    assert "rule simulate_speed_" in block and "rule spectrum_speed_" in block, block
 
 
 def test_the_merge_check_sees_a_workstation_key(tmp_path: Path,
@@ -122,7 +139,9 @@ def test_slurm_plan_asks_cpus_by_threads(tmp_path: Path) -> None:
     from snakemake_executor_plugin_slurm_jobstep import get_cpu_setting
 
     jobs = _dry_run_jobs("--configfile", str(TINY), "--", "figures", cwd=tmp_path)
-    rules = {j["rule"] for j in jobs}
+    # the chunk rules are named simulate_<experiment>_<chunk>, spectrum_<experiment>_<chunk>
+    rules = {j["rule"].split("_")[0] if j["rule"].startswith(("simulate_", "spectrum_"))
+             else j["rule"] for j in jobs}
     assert (LOCAL_RULES - {"gallery"}) | REMOTE_RULES <= rules, rules
     profile = yaml.safe_load((SLURM / "config.yaml").read_text())
     assert not LOCAL_RULES & set(profile.get("groups", {}))

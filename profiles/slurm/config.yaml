@@ -22,10 +22,8 @@ default-resources:
   # with `threads: N` gets N CPUs (a default here would pin every job to that number)
   # slurm_partition: <your partition>   # uncomment, or your site's default partition is used
   # slurm_account: <your account>
-# A run and its spectrum go to SLURM as one job (each job costs two Snakemake start-ups).
-groups:
-  simulate: point
-  spectrum: point
+# A chunk's runs and their spectra go to SLURM as one job (each job costs two Snakemake
+# start-ups): the chunk rules carry their group (workflow/rules/simulate.smk, spectra.smk).
 # First status check after 2 s (the default 40 s dominates for jobs of a few seconds).
 slurm-init-seconds-before-status-checks: 2
 # Clusters without an accounting database (sacct fails silently there): uncomment.

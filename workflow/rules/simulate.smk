@@ -31,6 +31,8 @@ for _exp, _chunks in CHUNKS.items():
             # for a summary experiment also the point's spectra (its time series is not kept).
             name:
                 f"simulate_{_exp}_{_label}"
+            group:
+                f"chunk_{_exp}_{_label}"  # one SLURM job with its spectra (profiles/slurm)
             input:
                 warm="results/.numba_cache/warm.txt",  # not ancient: see docs/decisions.md D11
                 code=SUMMARY_CODE if _summary else RUN_CODE,

@@ -14,6 +14,8 @@ for _exp, _chunks in CHUNKS.items():
             # One-sided amplitude spectra of the 16 coordinates over each run's kept window.
             name:
                 f"spectrum_{_exp}_{_label}"
+            group:
+                f"chunk_{_exp}_{_label}"  # one SLURM job with its spectra (profiles/slurm)
             input:
                 runs=[run_path(_exp, p) for p in _ids],
                 code=SPECTRUM_CODE,
