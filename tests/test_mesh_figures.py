@@ -79,3 +79,18 @@ def test_impact_map_classifies_the_regimes() -> None:
     assert ds.Fm_peak_ratio.values[0, 1] > 1
     fig = impact_map.draw(ds)
     assert len(fig.axes) == 6  # three panels and their colour bars
+
+
+def test_a_map_point_set_on_the_composed_config_equals_composing_it() -> None:
+    """The map composes once and sets n1 and the backlash on a copy: the point equals the
+    one composed by Hydra from the overrides, exactly."""
+    from gearpipe import impact_map
+
+    short = ["solver.t_end=0.15", "solver.t_keep=0.1"]
+    composed = impact_map.base(short)
+    fast = impact_map.point(700.0, 3e-5, short, composed)
+    cfg = load([*impact_map.WINDOW, *short, "model.n1=700.0", "model.mesh.backlash=3e-5"])
+    ds = run(cfg)
+    assert fast[0] == ds.attrs["mesh_separated_fraction"]
+    assert fast[1] == ds.attrs["mesh_back_contact_fraction"]
+    assert composed.model.n1 != 700.0  # the composed base is not changed by a point

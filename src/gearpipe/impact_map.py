@@ -25,6 +25,7 @@ import numpy as np
 import xarray as xr
 from matplotlib.colors import ListedColormap
 from matplotlib.figure import Figure
+from omegaconf import DictConfig
 
 from .config import job_config, load
 from .params import derive
@@ -44,9 +45,19 @@ def classify(separated: float, back: float) -> int:
     return 1 if separated > 0 else 0
 
 
-def point(n1: float, backlash: float, overrides: Sequence[str] = ()) -> tuple[float, float, float]:
-    """(separated fraction, back-contact fraction, peak |F_m| / (Td/rb1)) of one run."""
-    cfg = load([*WINDOW, *overrides, f"model.n1={n1!r}", f"model.mesh.backlash={backlash!r}"])
+def base(overrides: Sequence[str] = ()) -> DictConfig:
+    """The composed configuration every grid point starts from (the window + overrides)."""
+    return load([*WINDOW, *overrides])
+
+
+def point(n1: float, backlash: float, overrides: Sequence[str] = (),
+          composed: DictConfig | None = None) -> tuple[float, float, float]:
+    """(separated fraction, back-contact fraction, peak |F_m| / (Td/rb1)) of one run.
+    ``composed`` (:func:`base` of the same overrides) saves Hydra's compose, two thirds of a
+    point's cost: n1 and the backlash are set on a copy, through the typed schema."""
+    cfg = (base(overrides) if composed is None else composed).copy()
+    cfg.model.n1 = n1
+    cfg.model.mesh.backlash = backlash
     ds = run(cfg)
     model = job_config(cfg)["model"]
     ratio = float(np.abs(ds.Fm.values).max() * derive(model).rb1 / float(model["Td"]))
@@ -62,9 +73,10 @@ def compute(n1: Sequence[float] = N1, backlash: Sequence[float] = BACKLASH,
     shape = (len(n1), len(backlash))
     sep, back, peak = np.zeros(shape), np.zeros(shape), np.zeros(shape)
     t0 = time.perf_counter()
+    composed = base(overrides)
     for i, n in enumerate(n1):
         for j, b in enumerate(backlash):
-            sep[i, j], back[i, j], peak[i, j] = point(n, b, overrides)
+            sep[i, j], back[i, j], peak[i, j] = point(n, b, overrides, composed)
         if progress:
             print(f"n1 = {n:7.2f} r/min done ({time.perf_counter() - t0:.0f} s)", flush=True)
     regime = np.vectorize(classify)(sep, back)
