@@ -36,7 +36,7 @@ gallery: $(STAMP)
 # pytest-xdist workers: TEST_JOBS=2 runs whole files on two workers (tests/conftest.py
 # warms numba first); 0 (the default until a full -n 2 run has passed on an idle machine)
 # runs the suite in the pytest process itself
-TEST_JOBS ?= 0
+TEST_JOBS ?= 2
 test: $(STAMP)
 	$(PY) -m pip check
 	$(VENV)/bin/ruff check src tests benchmarks workflow/scripts

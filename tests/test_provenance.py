@@ -27,8 +27,8 @@ ALL_MODULES = sorted(
 #: rule -> the function its script calls (workflow/scripts/<rule>.py)
 RULE_FUNCTIONS = {
     "warm_numba": "gearpipe.pipeline.warm_numba",
-    "simulate": "gearpipe.pipeline.simulate_point",
-    "spectrum": "gearpipe.pipeline.spectrum_file",
+    "simulate": "gearpipe.batch.simulate_chunk",  # rules simulate_<experiment>_<chunk>
+    "spectrum": "gearpipe.batch.spectrum_chunk",  # rules spectrum_<experiment>_<chunk>
     "waterfall": "gearpipe.pipeline.waterfall_file",
     "table1": "gearpipe.pipeline.table1_files",
     "report": "gearpipe.pipeline.report_files",
@@ -43,13 +43,15 @@ RULE_FUNCTIONS = {
 def test_scripts_call_the_functions_the_rules_derive_from() -> None:
     scripts = SRC.parent / "workflow" / "scripts"
     for rule, func in RULE_FUNCTIONS.items():
-        assert f"pipeline.{func.rpartition('.')[2]}(" in (scripts / f"{rule}.py").read_text()
+        module, _, name = func.rpartition(".")
+        call = f"{module.rpartition('.')[2]}.{name}("
+        assert call in (scripts / f"{rule}.py").read_text(), (rule, call)
 
 
 def test_the_modules_the_hand_written_lists_missed() -> None:
     run = P.code_modules(RULE_FUNCTIONS["simulate"])
     assert {"gearpipe.config", "gearpipe.kernel", "gearpipe.params", "gearpipe.simulate",
-            "gearpipe.pipeline", "gearpipe"} <= set(run)  # fmt: skip
+            "gearpipe.batch", "gearpipe"} <= set(run)  # fmt: skip
     assert "gearpipe.params" in P.code_modules(RULE_FUNCTIONS["table1"])
     fig1 = P.code_modules(RULE_FUNCTIONS["figure"], "gearpipe.figures.fig01_physical_model")
     assert {"gearpipe.params", "gearpipe.figures.schematic", "gearpipe.figures.style"} <= set(fig1)
@@ -194,10 +196,12 @@ def test_every_rule_takes_its_derived_code_inputs(tmp_path: Path) -> None:
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     seen = set()
     for block in re.split(r"\n\s*\n", r.stdout):
-        m = re.search(r"^(?:local)?rule (\w+):", block, re.M)
-        if m is None or m.group(1) not in RULE_FUNCTIONS:
+        m = re.search(r"^\s*(?:local)?rule (\w+):", block, re.M)  # indented in group jobs
+        if m is None:
             continue
-        rule = m.group(1)
+        rule = re.sub(r"^(simulate|spectrum)_\w+_\d+_\d+$", r"\1", m.group(1))  # chunk rules
+        if rule not in RULE_FUNCTIONS:
+            continue
         inputs = re.search(r"^\s+input: (.*)$", block, re.M)
         assert inputs is not None, block
         code = sorted(f for f in inputs.group(1).split(", ") if f.startswith(str(PKG)))

@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
 from gearpipe import dataset, report, simulate, spectra
 from gearpipe import experiments as E
@@ -36,7 +37,10 @@ def tiny(tmp_path_factory: pytest.TempPathFactory) -> dict[str, dict[str, Path]]
     runs: dict[str, Path] = {}
     specs: dict[str, Path] = {}
     falls: dict[str, Path] = {}
+    on_request = yaml.safe_load((CONF_DIR / "pipeline" / "defaults.yaml").read_text())
     for exp in E.names():
+        if exp in on_request["on_request"]:  # not in the report (speed_fine)
+            continue
         ovr = TINY.get(exp, []) + SHORT
         axis = E.sweep_axis(exp)
         sps = []

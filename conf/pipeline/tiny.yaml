@@ -10,3 +10,6 @@ sweeps:
   eccentricity: ["model.gear1.rho=1e-6,3e-6,6e-6"]
   clearance: ["model.bearing1.gamma0=0,7.5e-6,1.5e-5"]
   torque: ["model.Td=400,800,1200"]
+# the gallery of a smoke run previews the paper's figures only (the dynamics analyses are
+# full-length whatever the overrides: `snakemake -j2 dynamics`, about 5 min)
+gallery_beyond: false

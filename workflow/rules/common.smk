@@ -69,7 +69,11 @@ CHUNK_OF = {(e, p): ids for e, cs in CHUNKS.items() for ids in cs for p in ids}
 FIGURES = {f.name: f for f in gearpipe.figures.FIGURES}
 #: the sections of "Beyond the paper" (conf/validation/beyond.yaml; rule beyond, the gallery)
 BEYOND = gearpipe.beyond.load(gearpipe.beyond.REGISTRY)
+# the gallery previews them too unless --config gallery_beyond=false (conf/pipeline/tiny.yaml:
+# the analyses beyond the paper do not shrink with the tiny runs)
 BEYOND_FIGURES = {f.stem: f for s in BEYOND for f in s.figures}
+if not config.get("gallery_beyond", True):
+    BEYOND_FIGURES = {}
 
 
 

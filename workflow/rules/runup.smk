@@ -21,7 +21,7 @@ rule runup:
     """Simulate and analyse the run-up (one job, about half a minute)."""
     input:
         warm="results/.numba_cache/warm.txt",
-        settings="conf/runup/runup.yaml",
+        settings=str(CONF_DIR / "runup" / "runup.yaml"),
         code=code_inputs("gearpipe.runup.run_file"),
     output:
         "results/dynamics/runup.nc",
