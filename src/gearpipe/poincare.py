@@ -17,15 +17,21 @@ import xarray as xr
 from . import kernel as K
 
 
-def hermite(t: np.ndarray, y: np.ndarray, dy: np.ndarray, at: np.ndarray) -> np.ndarray:
-    """Cubic Hermite interpolation of samples ``y`` with rates ``dy`` at times ``t``
-    (increasing), evaluated at ``at`` (inside [t[0], t[-1]]); same units as ``y``."""
-    t, y, dy, at = (np.asarray(a, dtype=float) for a in (t, y, dy, at))
+def _interval(t: np.ndarray, at: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """For each time in ``at``: the index i of the stored interval [t_i, t_i+1] holding it,
+    the interval's length h (s) and the position s = (at - t_i)/h in it."""
     if at.size and (at.min() < t[0] or at.max() > t[-1]):
         raise ValueError("hermite: sample times outside the stored window")
     i = np.clip(np.searchsorted(t, at, side="right") - 1, 0, t.size - 2)
     h = t[i + 1] - t[i]
-    s = (at - t[i]) / h
+    return i, h, (at - t[i]) / h
+
+
+def hermite(t: np.ndarray, y: np.ndarray, dy: np.ndarray, at: np.ndarray) -> np.ndarray:
+    """Cubic Hermite interpolation of samples ``y`` with rates ``dy`` at times ``t``
+    (increasing), evaluated at ``at`` (inside [t[0], t[-1]]); same units as ``y``."""
+    i, h, s = _interval(np.asarray(t, dtype=float), np.asarray(at, dtype=float))
+    y, dy = np.asarray(y, dtype=float), np.asarray(dy, dtype=float)
     h00 = (1 + 2 * s) * (1 - s) ** 2
     h10 = s * (1 - s) ** 2
     h01 = s**2 * (3 - 2 * s)
@@ -36,12 +42,8 @@ def hermite(t: np.ndarray, y: np.ndarray, dy: np.ndarray, at: np.ndarray) -> np.
 def hermite_rate(t: np.ndarray, y: np.ndarray, dy: np.ndarray, at: np.ndarray) -> np.ndarray:
     """The time derivative of :func:`hermite`'s interpolant at ``at`` (units of ``y`` per
     second): the rate at the section, O(h^3) (exact for cubics)."""
-    t, y, dy, at = (np.asarray(a, dtype=float) for a in (t, y, dy, at))
-    if at.size and (at.min() < t[0] or at.max() > t[-1]):
-        raise ValueError("hermite: sample times outside the stored window")
-    i = np.clip(np.searchsorted(t, at, side="right") - 1, 0, t.size - 2)
-    h = t[i + 1] - t[i]
-    s = (at - t[i]) / h
+    i, h, s = _interval(np.asarray(t, dtype=float), np.asarray(at, dtype=float))
+    y, dy = np.asarray(y, dtype=float), np.asarray(dy, dtype=float)
     d00 = 6 * s * (s - 1) / h
     d10 = (1 - s) * (1 - 3 * s)
     d01 = -d00

@@ -175,25 +175,33 @@ def waterfall(spectra: Sequence[xr.Dataset], axis: str) -> xr.Dataset:
     out = xr.concat(stacked, dim=axis, data_vars="all", coords="different",
                     compat="equals", join="exact", combine_attrs="drop_conflicts")
     out = out.sortby(axis)
-    out[axis].attrs = {"units": ref.get("units", "1"),
-                       "long_name": _AXIS_LONG.get(axis, ref.get("long_name", axis))}
+    order = np.argsort(values, kind="stable")
+    configs = [yaml.safe_load(str(spectra[i].attrs["config"])) for i in order]
+    return finish_waterfall(out, axis, ref, len(spectra), configs)
+
+
+def finish_waterfall(out: xr.Dataset, axis: str, axis_attrs: Mapping[str, Any], n: int,
+                     configs: Sequence[Any]) -> xr.Dataset:
+    """The attributes of a waterfall of ``n`` spectra sorted along ``axis``: units and long
+    names of the axis and the per-run frequencies (Hz), the driven speed n2 (rpm) beside n1,
+    history, title, CF version, and the runs' resolved ``configs`` in the axis' order."""
+    out[axis].attrs = {"units": axis_attrs.get("units", "1"),
+                       "long_name": _AXIS_LONG.get(axis, axis_attrs.get("long_name", axis))}
     for f in FREQUENCY_NAMES:
         out[f].attrs = {"units": "Hz", "long_name": f"derived frequency {f} of each run"}
         out.attrs.pop(f"{f}_Hz", None)
     if axis == "n1":  # n2 = n1 z1/z2 = n1 f2/f1
-        n2_attrs = {"units": ref.get("units", "rpm"), "long_name": "driven speed n1 z1/z2"}
+        n2_attrs = {"units": axis_attrs.get("units", "rpm"), "long_name": "driven speed n1 z1/z2"}
         n2 = np.round(out[axis].values * out["f2"].values / out["f1"].values, 9)
         out = out.assign_coords(n2=(axis, n2, n2_attrs))
     for k in ("config", "derived"):
         out.attrs.pop(k, None)
     out.attrs["history"] = f"{_dt.datetime.now(_dt.UTC).isoformat(timespec='seconds')}: " \
-        f"waterfall of {len(spectra)} spectra by gearpipe {__version__}"
+        f"waterfall of {n} spectra by gearpipe {__version__}"
     out.attrs["title"] = f"Amplitude spectra versus {axis}"
     out.attrs["sweep_axis"] = axis
     out.attrs["Conventions"] = CONVENTIONS
-    order = np.argsort(values, kind="stable")
-    configs = [yaml.safe_load(str(spectra[i].attrs["config"])) for i in order]
-    out.attrs["configs"] = yaml.safe_dump(configs, sort_keys=False)
+    out.attrs["configs"] = yaml.safe_dump(list(configs), sort_keys=False)
     out.attrs["configs_note"] = f"one YAML document: the list of the runs' resolved "\
         f"configurations in the order of {axis}; yaml.safe_load(attrs['configs'])[i] is row i"
     return out

@@ -8,7 +8,6 @@ preallocated arrays row by row: the result itself is the only large allocation.
 
 from __future__ import annotations
 
-import datetime as _dt
 import os
 from collections.abc import Sequence
 from typing import Any
@@ -126,25 +125,6 @@ def waterfall(paths: Sequence[PathLike], axis: str) -> xr.Dataset:
     order = np.argsort(values, kind="stable")
     if np.any(order != np.arange(n)):
         out = out.isel({axis: order})
-    out[axis].attrs = {"units": ref_attrs.get("units", "1"),
-                       "long_name": sp._AXIS_LONG.get(axis, ref_attrs.get("long_name", axis))}
-    for f in sp.FREQUENCY_NAMES:
-        out[f].attrs = {"units": "Hz", "long_name": f"derived frequency {f} of each run"}
-        out.attrs.pop(f"{f}_Hz", None)
-    if axis == "n1":  # n2 = n1 z1/z2 = n1 f2/f1
-        n2_attrs = {"units": ref_attrs.get("units", "rpm"), "long_name": "driven speed n1 z1/z2"}
-        n2 = np.round(out[axis].values * out["f2"].values / out["f1"].values, 9)
-        out = out.assign_coords(n2=(axis, n2, n2_attrs))
-    for k in ("config", "derived"):
-        out.attrs.pop(k, None)
-    out.attrs["history"] = f"{_dt.datetime.now(_dt.UTC).isoformat(timespec='seconds')}: " \
-        f"waterfall of {n} spectra by gearpipe {sp.__version__}"
-    out.attrs["title"] = f"Amplitude spectra versus {axis}"
-    out.attrs["sweep_axis"] = axis
-    out.attrs["Conventions"] = sp.CONVENTIONS
     loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
     docs = [yaml.load(configs[i], Loader=loader) for i in order]
-    out.attrs["configs"] = yaml.safe_dump(docs, sort_keys=False)
-    out.attrs["configs_note"] = f"one YAML document: the list of the runs' resolved "\
-        f"configurations in the order of {axis}; yaml.safe_load(attrs['configs'])[i] is row i"
-    return out
+    return sp.finish_waterfall(out, axis, ref_attrs, n, docs)
