@@ -36,9 +36,10 @@ from gearpipe import batch
 configs = yaml.safe_load(open(sys.argv[1]))
 out = sys.argv[2]
 n = len(configs)
-batch.simulate_summary_chunk(configs, [f"{out}/runs/{i:04d}.nc" for i in range(n)],
-                             [f"{out}/spectra/{i:04d}.nc" for i in range(n)],
-                             {"window": "hann", "detrend": True}, threads=int(sys.argv[3]))
+times = batch.simulate_summary_chunk(configs, [f"{i:04d}" for i in range(n)], f"{out}/run.nc",
+                                     f"{out}/spectra.nc", {"window": "hann", "detrend": True},
+                                     "n1", threads=int(sys.argv[3]))
+print(sum(t["write_s"] for t in times) / n)  # the chunk's write, per point
 """
 RUN = "import sys; from gearpipe import pipeline; pipeline.simulate_point(open(sys.argv[1]).read(), sys.argv[2])"  # noqa: E501
 SPEC = ("import sys; from gearpipe import pipeline; "
@@ -60,26 +61,29 @@ def configs(n: int) -> list[str]:
     return out
 
 
-def timed(cmd: list[str]) -> tuple[float, float, float]:
-    """(wall s, CPU s, peak resident MiB) of a child process."""
+def timed(cmd: list[str]) -> tuple[float, float, float, str]:
+    """(wall s, CPU s, peak resident MiB, stdout) of a child process."""
     t0 = time.perf_counter()
-    proc = subprocess.Popen(cmd, cwd=ROOT)
+    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, text=True)
+    out = proc.stdout.read() if proc.stdout else ""
     _, status, ru = os.wait4(proc.pid, 0)
     wall = time.perf_counter() - t0
     if os.waitstatus_to_exitcode(status) != 0:
         raise SystemExit(f"failed: {' '.join(cmd[:3])}")
-    return wall, ru.ru_utime + ru.ru_stime, ru.ru_maxrss / 1024
+    return wall, ru.ru_utime + ru.ru_stime, ru.ru_maxrss / 1024, out
 
 
-def batched(n: int, threads: int, tmp: Path) -> tuple[float, float, float, int]:
+def batched(n: int, threads: int, tmp: Path) -> tuple[float, float, float, int, float]:
+    """(wall s, CPU s, peak MiB, bytes on disk, seconds of writing a point) of one chunk."""
     import yaml
 
     out = tmp / f"batched{n}"
+    out.mkdir()
     cfg = tmp / f"configs{n}.yaml"
     cfg.write_text(yaml.safe_dump(configs(n)))
-    wall, cpu, rss = timed([sys.executable, "-c", CHUNK, str(cfg), str(out), str(threads)])
+    wall, cpu, rss, text = timed([sys.executable, "-c", CHUNK, str(cfg), str(out), str(threads)])
     disk = sum(f.stat().st_size for f in out.rglob("*") if f.is_file())
-    return wall, cpu, rss, disk
+    return wall, cpu, rss, disk, float(text.split()[-1])
 
 
 def per_process(n: int, tmp: Path) -> tuple[float, float, float]:
@@ -91,7 +95,7 @@ def per_process(n: int, tmp: Path) -> tuple[float, float, float]:
         cfg.write_text(c)
         for cmd in ([sys.executable, "-c", RUN, str(cfg), str(out / f"{i}.nc")],
                     [sys.executable, "-c", SPEC, str(out / f"{i}.nc"), str(out / f"s{i}.nc")]):
-            w, u, r = timed(cmd)
+            w, u, r, _ = timed(cmd)
             wall, cpu, rss = wall + w, cpu + u, max(rss, r)
     return wall, cpu, rss
 
@@ -123,10 +127,9 @@ def breakdown(k: int, tmp: Path) -> dict[str, float]:
         t3 = time.perf_counter()
         ds = simulate.run(config)
         t4 = time.perf_counter()
-        spec = spectra.spectrum(ds, {"window": "hann", "detrend": True})
+        batch._float32(spectra.spectrum(ds, {"window": "hann", "detrend": True}))
         t5 = time.perf_counter()
-        dataset.write(storage.summary(ds), tmp / f"b{i}.nc")
-        dataset.write(batch._float32(spec), tmp / f"bs{i}.nc")
+        storage.summary(ds)
         t6 = time.perf_counter()
         dataset.write(ds, tmp / f"bf{i}.nc")
         t7 = time.perf_counter()
@@ -137,7 +140,7 @@ def breakdown(k: int, tmp: Path) -> dict[str, float]:
         add("integration", t3 - t2)
         add("rest of run (forces, Dataset)", (t4 - t3) - (t3 - t0))
         add("spectrum", t5 - t4)
-        add("write summary + spectra", t6 - t5)
+        add("summary (sections, statistics)", t6 - t5)
         add("write full run", t7 - t6)
         add("steps", grid.n_steps)
     return {k: statistics.median(v) for k, v in stages.items()}
@@ -157,10 +160,13 @@ def main() -> None:
                                  text=True, check=True, cwd=ROOT).stdout) for _ in range(3))
         stages = breakdown(args.repeat, tmp)
         rows = [(f"batched, {n} points", n, *batched(n, args.threads, tmp)) for n in sizes]
+        # a point's share of writing its chunk (the largest sweep's: one file of summaries,
+        # one of spectra, for all its points)
+        stages["write (share of its chunk)"] = rows[-1][-1]
         base = per_process(sizes[0], tmp)
     print(f"\nsweep of the base model, 1.6 s runs, n1 in 200-1000 r/min; threads {args.threads}")
     print(f"{'route':<34}{'wall s':>9}{'CPU s':>9}{'s/point':>9}{'peak MiB':>10}{'disk MB':>9}")
-    for name, n, wall, cpu, rss, disk in rows:
+    for name, n, wall, cpu, rss, disk, _ in rows:
         print(f"{name:<34}{wall:9.2f}{cpu:9.2f}{wall / n:9.3f}{rss:10.0f}{disk / 1e6:9.1f}")
     n0 = sizes[0]
     print(f"{f'one process per point, {n0} points':<34}{base[0]:9.2f}{base[1]:9.2f}"

@@ -101,20 +101,53 @@ def test_waterfall_reads_a_file_needing_cf_decoding_through_xarray(routes: dict,
 
 def test_summary_chunk_keeps_sections_statistics_and_spectra(tmp_path: Path,
                                                             routes: dict) -> None:
-    outs = [tmp_path / f"{i:03d}.nc" for i in range(3)]
-    specs = [tmp_path / "spectra" / f"{i:03d}.nc" for i in range(3)]
-    batch.simulate_summary_chunk(routes["configs"], outs, specs, SETTINGS, threads=2)
-    for full, summ, spec, ref in zip(routes["chunk"], outs, specs, routes["spec_chunk"],
-                                     strict=True):  # fmt: skip
-        xr.testing.assert_identical(storage.sections(full), storage.sections(summ))
-        s = dataset.read(summ)
-        assert "time" not in s.dims and s.attrs["store"] == "summary"
+    """A summary sweep's chunk file holds, per point, the Poincare section of the full run,
+    its statistics and its configuration; the sweep's waterfall merged from chunk
+    waterfalls (in any order, of uneven sizes) equals the waterfall of the per-point
+    spectra, float32 rounding aside."""
+    ids = ["000", "001", "002"]
+    cfg = routes["configs"]
+    parts = [(ids[:1], cfg[:1]), (ids[1:], cfg[1:])]
+    outs, specs = [], []
+    for j, (pid, c) in enumerate(parts):
+        outs.append(tmp_path / f"run{j}.nc")
+        specs.append(tmp_path / f"spec{j}.nc")
+        batch.simulate_summary_chunk(c, pid, outs[-1], specs[-1], SETTINGS, "n1", threads=2)
+    chunk = dataset.read(outs[1])
+    assert chunk.sizes["point"] == 2 and list(chunk.point.values) == ["001", "002"]
+    assert "time" not in chunk.dims and chunk.attrs["store"] == "summary"
+    assert list(chunk.n1.values) == [600.0, 900.0] and chunk.n1.attrs["units"] == "rpm"
+    for i, full in enumerate(routes["chunk"]):
+        path, pid = (outs[0], "000") if i == 0 else (outs[1], ids[i])
+        xr.testing.assert_identical(storage.sections(full), storage.sections(path, pid))
+        s = dataset.read(path).sel(point=pid)
         run = dataset.read(full)
         assert float(s.x1_p2p) == float(run.x1.max() - run.x1.min())
-        got, want = dataset.read(spec), dataset.read(ref)
-        assert got.x1.dtype == np.float32
-        np.testing.assert_allclose(got.x1.values, want.x1.values, rtol=1e-6)
-        assert summ.stat().st_size < full.stat().st_size
+        assert str(s.config.values) == cfg[i]
+        assert float(s.f2_Hz) == run.attrs["f2_Hz"]
+    with pytest.raises(ValueError, match="name the point"):
+        storage.sections(outs[1])
+    for name in chunk.variables:
+        assert "long_name" in chunk[name].attrs, name
+        if chunk[name].dtype.kind in "fiu":
+            assert "units" in chunk[name].attrs, name
+    got = stack.merge(specs[::-1], "n1")
+    want = stack.waterfall(routes["spec_chunk"], "n1")
+    assert got.x1.dtype == np.float32
+    for w in (got, want):
+        w.attrs.pop("history")
+    xr.testing.assert_identical(got, batch._float32(want))
+    assert got.attrs["configs"] == want.attrs["configs"]
+
+
+def test_summary_chunk_with_a_failing_point_writes_nothing(tmp_path: Path, routes: dict) -> None:
+    bad = routes["configs"][0].replace("n1: 300.0", "n1: 1.0e+9")
+    out, spec = tmp_path / "run.nc", tmp_path / "spec.nc"
+    with pytest.raises(Exception) as info:
+        batch.simulate_summary_chunk([routes["configs"][1], bad], ["001", "000"], out, spec,
+                                     SETTINGS, "n1")
+    assert any("point 000" in n for n in getattr(info.value, "__notes__", []))
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_chunks_are_even_and_contiguous() -> None:

@@ -7,7 +7,9 @@ is one Snakemake job: it loads the kernel once and simulates its points one afte
 or ``threads`` of them at once (the compiled RK4 loop releases the GIL). Every point is
 computed by :func:`gearpipe.simulate.run` from its own resolved configuration, exactly as a
 job of one point computes it, and written to its own file with that configuration in its
-attributes; only the process is shared.
+attributes; only the process is shared. A summary sweep (``sweep.store: summary``) writes
+one file per chunk instead (:func:`simulate_summary_chunk`): its points' summaries along
+dim ``point``, each with its configuration, and the waterfall of their spectra.
 """
 
 from __future__ import annotations
@@ -120,20 +122,64 @@ def simulate_chunk(
 
 def simulate_summary_chunk(
     configs: Sequence[str],
-    outputs: Sequence[PathLike],
-    spectra: Sequence[PathLike],
+    ids: Sequence[str],
+    output: PathLike,
+    spectra: PathLike,
     settings: Mapping[str, Any],
+    axis: str,
     threads: int = 1,
 ) -> list[dict[str, float]]:
-    """:func:`simulate_chunk` with ``store="summary"``: the time series is not kept, so the
-    spectra of point ``i`` (:func:`gearpipe.spectra.spectrum` with ``settings``, stored as
-    float32) are written to ``spectra[i]`` by the same job."""
+    """Simulate the points ``ids`` of a summary sweep along ``axis`` whose resolved
+    configurations (YAML) are ``configs`` and write the chunk as two files: ``output``,
+    their summaries along dim ``point`` (:func:`gearpipe.storage.stack`), and ``spectra``,
+    the waterfall of their spectra (:func:`gearpipe.spectra.spectrum` with ``settings``,
+    float32; :func:`gearpipe.stack.waterfall_of`), from which the sweep's is merged.
+
+    ``threads`` points are integrated at once. Nothing is written if a point fails; its
+    error is raised with a note naming the point. Returns, per point, the seconds of its
+    simulation and its share of writing the chunk.
+    """
+    import yaml
+
+    from . import dataset, stack, storage
+    from . import simulate as sim
     from . import spectra as sp
 
-    def spectrum(run: Any) -> Any:
-        return _float32(sp.spectrum(run, settings))
+    if len(configs) != len(ids):
+        raise ValueError("simulate_summary_chunk: one point id per configuration")
 
-    return simulate_chunk(configs, outputs, "summary", threads, also=(spectra, spectrum))
+    def one(i: int) -> tuple[Any, Any, float]:
+        t0 = time.perf_counter()
+        try:
+            run = sim.run(yaml.safe_load(configs[i]))
+            got = storage.summary(run), _float32(sp.spectrum(run, settings))
+        except Exception as e:
+            e.add_note(f"in point {ids[i]} of the chunk written to {output}")
+            raise
+        dt = time.perf_counter() - t0
+        log.info("point %s: simulated in %.3f s", ids[i], dt)
+        return (*got, dt)
+
+    if threads <= 1 or len(configs) <= 1:
+        done = [one(i) for i in range(len(configs))]
+    else:
+        with ThreadPoolExecutor(max_workers=threads) as pool:
+            done = list(pool.map(one, range(len(configs))))
+    t0 = time.perf_counter()
+    summaries = storage.stack([d[0] for d in done], list(ids))
+    waterfall = stack.waterfall_of([d[1] for d in done], axis)
+    written = dataset.write(summaries, output)
+    try:
+        dataset.write(waterfall, spectra)
+    except BaseException:
+        written.unlink(missing_ok=True)
+        from .integrity import sidecar
+
+        sidecar(written).unlink(missing_ok=True)
+        raise
+    dt = time.perf_counter() - t0
+    log.info("chunk %s: %d points written in %.3f s", output, len(ids), dt)
+    return [{"simulate_s": d[2], "write_s": dt / len(ids)} for d in done]
 
 
 def spectrum_chunk(runs: Sequence[PathLike], settings: Mapping[str, Any],

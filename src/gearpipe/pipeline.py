@@ -61,12 +61,15 @@ def spectrum_file(run: PathLike, settings: Mapping[str, Any], output: PathLike) 
     dataset.write(spectra.spectrum(dataset.read(run), settings), output)
 
 
-def waterfall_file(spectra_files: Sequence[PathLike], axis: str, output: PathLike) -> None:
+def waterfall_file(spectra_files: Sequence[PathLike], axis: str, output: PathLike,
+                   chunked: bool = False) -> None:
     """A sweep's spectra stacked along ``axis`` (:func:`gearpipe.spectra.waterfall`, from
-    the files one at a time: :func:`gearpipe.stack.waterfall`)."""
+    the files one at a time: :func:`gearpipe.stack.waterfall`); ``chunked``: the files are
+    the waterfalls of a summary sweep's chunks (:func:`gearpipe.stack.merge`)."""
     from . import dataset, stack
 
-    dataset.write(stack.waterfall(spectra_files, axis), output)
+    merge = stack.merge if chunked else stack.waterfall
+    dataset.write(merge(spectra_files, axis), output)
 
 
 def figure_files(name: str, named_inputs: Mapping[str, PathLike], model: Mapping[str, Any],

@@ -74,16 +74,17 @@ def sample(ds: xr.Dataset, period: float | None = None, names: Sequence[str] = K
     (:func:`hermite_rate`; the run stores no accelerations). Dims ``section`` (the sample
     index k); coordinate ``section_time`` (s)."""
     T = driven_period(ds) if period is None else float(period)
-    t = ds["time"].values
+    v = ds.variables  # xarray Variables: no DataArray built per access
+    t = v["time"].values
     at = section_times(float(t[0]), float(t[-1]), T, phase)
     out: dict[str, tuple] = {}
     for name in names:
         rate = name.endswith("_dot") and f"{name}_dot" not in ds
         q = name.removesuffix("_dot") if rate else name
-        y, dy = ds[q].values, ds[f"{q}_dot"].values
+        y, dy = v[q].values, v[f"{q}_dot"].values
         value = (hermite_rate if rate else hermite)(t, y, dy, at)
         out[name] = ("section", value,
-                     {"units": ds[name].attrs["units"], "long_name": ds[name].attrs["long_name"]
+                     {"units": v[name].attrs["units"], "long_name": v[name].attrs["long_name"]
                       + " at the Poincare section"})
     coords = {"section_time": ("section", at, {"units": "s", "long_name":
                                                "time of the Poincare section"})}

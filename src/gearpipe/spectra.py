@@ -96,25 +96,26 @@ def spectrum(run: xr.Dataset, settings: Mapping[str, Any]) -> xr.Dataset:
     win, detrend = str(settings["window"]), bool(settings["detrend"])
     data: dict[str, Any] = {}
     freqs = np.array([])
+    variables = run.variables  # xarray Variables: no DataArray built per access
     for name in COORDS:
-        signal = run[name]
+        signal = variables[name]
         freqs, amp = amplitude_spectrum(signal.values, fs, win, detrend)
         units, long_name = signal.attrs.get("units", "1"), signal.attrs["long_name"]
         data[name] = ("frequency", amp, {
             "units": units, "long_name": "one-sided amplitude spectrum of the " + long_name,
         })
-        data[f"{name}_mean"] = ((), float(signal.mean()), {
+        data[f"{name}_mean"] = ((), float(signal.values.mean()), {
             "units": units, "long_name": "mean over the kept window of the " + long_name,
         })
     coords: dict[str, Any] = {
         "frequency": ("frequency", freqs, {"units": "Hz", "long_name": "frequency"}),
     }
-    for name, c in run.coords.items():
-        if c.ndim == 0:
-            coords[str(name)] = c
-    for name, v in run.data_vars.items():  # fields without time (<name>_static) ride along
-        if "time" not in v.dims and name not in data:
-            data[str(name)] = v
+    for name in run.coords:
+        if variables[name].ndim == 0:
+            coords[str(name)] = variables[name]
+    for name in run.data_vars:  # fields without time (<name>_static) ride along
+        if "time" not in variables[name].dims and name not in data:
+            data[str(name)] = variables[name]
     n = t.size
     attrs = dict(run.attrs)
     attrs.update({
@@ -198,7 +199,8 @@ def finish_waterfall(out: xr.Dataset, axis: str, axis_attrs: Mapping[str, Any], 
     out.attrs["title"] = f"Amplitude spectra versus {axis}"
     out.attrs["sweep_axis"] = axis
     out.attrs["Conventions"] = CONVENTIONS
-    out.attrs["configs"] = yaml.safe_dump(list(configs), sort_keys=False)
+    dumper = getattr(yaml, "CSafeDumper", yaml.SafeDumper)  # libyaml's: the same text, faster
+    out.attrs["configs"] = yaml.dump(list(configs), Dumper=dumper, sort_keys=False)
     out.attrs["configs_note"] = f"one YAML document: the list of the runs' resolved "\
         f"configurations in the order of {axis}; yaml.safe_load(attrs['configs'])[i] is row i"
     return out

@@ -9,7 +9,7 @@ preallocated arrays row by row: the result itself is the only large allocation.
 from __future__ import annotations
 
 import os
-from collections.abc import Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from typing import Any
 
 import numpy as np
@@ -74,20 +74,46 @@ def _read(path: PathLike) -> _File:
                  ds.coords, dict(ds.attrs))
 
 
+def _of_dataset(ds: xr.Dataset) -> _File:
+    """One spectrum held in memory, as :func:`_read` gives it from its file."""
+    return _File({str(k): (tuple(map(str, v.dims)), v.values, dict(v.attrs))
+                  for k, v in ds.variables.items()},
+                 [str(c) for c in ds.coords], dict(ds.attrs))  # fmt: skip
+
+
+def _files(paths: Sequence[PathLike]) -> Iterator[tuple[PathLike, _File]]:
+    from . import integrity
+
+    for path in paths:
+        integrity.verify(path)
+        try:
+            yield path, _read(path)
+        except (OSError, RuntimeError) as e:
+            raise integrity.DamagedFileError(path, " ".join(str(e).split())) from None
+
+
 def waterfall(paths: Sequence[PathLike], axis: str) -> xr.Dataset:
     """The waterfall of the spectra files ``paths`` along ``axis``: the Dataset that
     :func:`gearpipe.spectra.waterfall` gives for ``[dataset.read(p) for p in paths]``."""
+    return _stack(_files(paths), len(paths), axis)
+
+
+def waterfall_of(spectra: Sequence[xr.Dataset], axis: str) -> xr.Dataset:
+    """:func:`waterfall` of spectra held in memory (a chunk of a summary sweep)."""
+    return _stack(((i, _of_dataset(s)) for i, s in enumerate(spectra)), len(spectra), axis)
+
+
+def _stack(files: Iterable[tuple[Any, _File]], n: int, axis: str) -> xr.Dataset:
+    """The waterfall of ``n`` spectra ``(label, file)`` along ``axis``, filled row by row."""
     import yaml
 
-    from . import integrity
     from . import spectra as sp
 
     if axis not in sp.AXES:
         raise ValueError(f"sweep axis {axis!r}: not one of {sorted(sp.AXES)}")
-    if not paths:
+    if not n:
         raise ValueError("a waterfall needs at least one spectrum")
     members = sp.AXES[axis]
-    n = len(paths)
     arrays: dict[str, np.ndarray] = {}
     dims: dict[str, tuple[str, ...]] = {}
     var_attrs: dict[str, _DropConflicts] = {}
@@ -98,12 +124,7 @@ def waterfall(paths: Sequence[PathLike], axis: str) -> xr.Dataset:
     configs: list[str] = []
     freq = None
     ref_attrs: dict[str, Any] = {}
-    for i, path in enumerate(paths):
-        integrity.verify(path)
-        try:
-            f = _read(path)
-        except (OSError, RuntimeError) as e:
-            raise integrity.DamagedFileError(path, " ".join(str(e).split())) from None
+    for i, (path, f) in enumerate(files):
         if freq is None:
             freq = f.variables["frequency"]
         elif f.variables["frequency"][1].size != freq[1].size or not np.allclose(
@@ -154,3 +175,45 @@ def waterfall(paths: Sequence[PathLike], axis: str) -> xr.Dataset:
     loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
     docs = [yaml.load(configs[i], Loader=loader) for i in order]
     return sp.finish_waterfall(out, axis, ref_attrs, n, docs)
+
+
+def merge(paths: Sequence[PathLike], axis: str) -> xr.Dataset:
+    """The waterfall of a sweep from the waterfalls of its chunks (files of
+    :func:`waterfall_of`, each sorted along ``axis``): the Dataset :func:`waterfall` gives
+    for the spectra of all their rows (``tests/test_batch.py`` checks it is identical).
+
+    Rows are concatenated and sorted along ``axis``; a coordinate is scalar where every
+    row shares its value, else along ``axis``; attributes that differ between chunks are
+    dropped (as between spectra), and the resolved configurations follow their rows."""
+    import yaml
+
+    from . import dataset
+    from . import spectra as sp
+
+    if not paths:
+        raise ValueError("a waterfall needs at least one chunk")
+    parts = [dataset.read(p) for p in paths]
+    n = sum(p.sizes[axis] for p in parts)
+    scalars = {str(c) for p in parts for c, v in p.coords.items() if v.ndim == 0}
+    along = []
+    for p in parts:
+        # every coordinate along the axis, to be made scalar again where all rows agree
+        extra = {c: (axis, np.repeat(p[c].values[()], p.sizes[axis]), p[c].attrs)
+                 for c in scalars if c in p.coords and p[c].ndim == 0}  # fmt: skip
+        along.append(p.drop_vars([*extra, "n2"], errors="ignore").assign_coords(extra))
+    out = xr.concat(along, dim=axis, data_vars="minimal", coords="minimal", compat="equals",
+                    combine_attrs="drop_conflicts", join="exact")
+    for c in scalars:
+        if c in out.coords and out[c].ndim == 1 and len(out[c]) == n:
+            vals = out[c].values
+            if all(_equivalent(np.asarray(v)[()], np.asarray(vals[0])[()]) for v in vals):
+                out = out.assign_coords({c: ((), vals[0], out[c].attrs)})
+    if len(np.unique(out[axis].values)) != n:
+        raise ValueError(f"two runs of the sweep share {axis} = a value")
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+    configs = [c for p in parts for c in yaml.load(p.attrs["configs"], Loader=loader)]
+    order = np.argsort(out[axis].values, kind="stable")
+    if np.any(order != np.arange(n)):
+        out = out.isel({axis: order})
+    axis_attrs = dict(parts[0][axis].attrs)
+    return sp.finish_waterfall(out, axis, axis_attrs, n, [configs[i] for i in order])

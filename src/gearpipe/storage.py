@@ -15,8 +15,16 @@ keeps, per point, what the analyses of a fine sweep read, in about 1 % of the by
 * the run's fields without time (``<name>_static``, the rigid-body mode), its scalar
   coordinates and every attribute (the resolved configuration among them);
 
-its spectra are written beside it by the same job (``results/spectra/``), since the time
-series they come from is not kept. :func:`sections` reads the Poincare section of either kind.
+its spectra are written by the same job, since the time series they come from is not kept.
+
+A summary sweep keeps one file per chunk of points (:func:`stack`, ``results/runs/<experiment>/
+<first>_<last>.nc``): every variable of a point's summary along a leading dim ``point``
+(coordinate: the point ids), the Poincare sections padded with NaN to the longest
+(``n_sections`` says how many a point has), each point's resolved configuration in the
+variable ``config`` and every attribute that differs between points as a variable along
+``point``; a file of some hundred variables per chunk instead of per point, since creating a
+NetCDF variable costs about 1 ms. :func:`sections` reads the Poincare section of a point of
+either kind.
 """
 
 from __future__ import annotations
@@ -52,11 +60,12 @@ def statistics(run: xr.Dataset) -> dict[str, tuple[tuple[()], float, dict[str, s
     the coordinate), as scalar variables ``<name>_mean``, ``<name>_rms``, ``<name>_p2p``."""
     out: dict[str, tuple[tuple[()], float, dict[str, str]]] = {}
     for name in COORDS:
-        x = np.asarray(run[name].values, dtype=float)
+        var = run.variables[name]  # an xarray Variable: no DataArray built per access
+        x = np.asarray(var.values, dtype=float)
         mean = float(x.mean())
         values = {"mean": mean, "rms": float(np.sqrt(np.mean((x - mean) ** 2))),
                   "p2p": float(x.max() - x.min())}  # fmt: skip
-        attrs = run[name].attrs
+        attrs = var.attrs
         for key, value in values.items():
             out[f"{name}_{key}"] = ((), value, {"units": attrs["units"],
                                                 "long_name": f"{STATS[key]} {attrs['long_name']}"})
@@ -69,13 +78,14 @@ def summary(run: xr.Dataset) -> xr.Dataset:
     from . import poincare
 
     sec = poincare.sample(run)
-    data: dict[str, Any] = {f"{_SECTION}{k}": v for k, v in sec.data_vars.items()}
+    data: dict[str, Any] = {f"{_SECTION}{k}": sec.variables[k] for k in sec.data_vars}
     data.update(statistics(run))
-    for name, v in run.data_vars.items():
-        if "time" not in v.dims:
-            data[str(name)] = v
-    coords: dict[str, Any] = {str(k): c for k, c in run.coords.items() if c.ndim == 0}
-    coords["section_time"] = sec["section_time"]
+    variables = run.variables
+    for name in run.data_vars:
+        if "time" not in variables[name].dims:
+            data[str(name)] = variables[name]
+    coords: dict[str, Any] = {str(k): variables[k] for k in run.coords if variables[k].ndim == 0}
+    coords["section_time"] = sec.variables["section_time"]
     attrs = dict(run.attrs)
     attrs.update(sec.attrs)  # section_period_s, section_phase
     attrs["store"] = "summary"
@@ -87,6 +97,65 @@ def summary(run: xr.Dataset) -> xr.Dataset:
     return xr.Dataset(data, coords=coords, attrs=attrs)
 
 
+#: units of a per-point attribute stored as a variable of a chunk file, by name suffix
+_ATTR_UNITS = {"_Hz": "Hz", "_s": "s", "_m": "m"}
+
+
+def _attr_variable(name: str, values: list[Any]) -> tuple[tuple[str, ...], Any, dict[str, str]]:
+    """An attribute that differs between the points of a chunk, as a variable along
+    ``point`` (text, numbers, or 1-D arrays along ``<name>_index``)."""
+    long_name = f"attribute {name} of each point's summary"
+    if all(isinstance(v, str) for v in values):
+        return ("point",), np.array(values, dtype=object), {"long_name": long_name}
+    arr = np.asarray(values, dtype=float)
+    if arr.ndim > 2:
+        raise ValueError(f"attribute {name}: not a number or a 1-D array")
+    units = next((u for sfx, u in _ATTR_UNITS.items() if name.endswith(sfx)), "1")
+    dims = ("point",) if arr.ndim == 1 else ("point", f"{name}_index")
+    return dims, arr, {"units": units, "long_name": long_name}
+
+
+def stack(summaries: list[xr.Dataset], ids: list[str]) -> xr.Dataset:
+    """The summaries of a chunk's points (:func:`summary`, point ``ids[i]`` the i-th) in one
+    Dataset along dim ``point`` (see the module docstring)."""
+    if len(summaries) != len(ids) or not ids:
+        raise ValueError("stack: one point id per summary, at least one")
+    counts = [s.sizes.get("section", 0) for s in summaries]
+    padded = [s.pad(section=(0, max(counts) - c)) if c < max(counts) else s
+              for s, c in zip(summaries, counts, strict=True)]  # fmt: skip
+    common, varying = {}, {}
+    for key in summaries[0].attrs:
+        values = [s.attrs.get(key) for s in summaries]
+        if key != "config" and all(_same(v, values[0]) for v in values):
+            common[key] = values[0]
+        else:
+            varying[key] = values
+    for key in {k for s in summaries for k in s.attrs} - set(summaries[0].attrs):
+        varying[key] = [s.attrs.get(key) for s in summaries]
+    bare = [s.copy(deep=False) for s in padded]
+    for s in bare:
+        s.attrs = {}  # the chunk's attributes are set below
+    out = xr.concat(bare, dim="point", data_vars="all", coords="different", compat="equals",
+                    join="outer", combine_attrs="override")
+    out = out.assign_coords(point=("point", list(ids), {"long_name": "point of the sweep",
+                                                         "units": "1"}))
+    out["n_sections"] = ("point", np.array(counts, dtype=np.int32),
+                            {"units": "1", "long_name": "Poincare sections of each point "
+                             "(section_<name> is NaN beyond them)"})
+    for key, values in varying.items():
+        out[key] = _attr_variable(key, values)
+    out["config"].attrs["long_name"] = "resolved configuration of each point (YAML)"
+    out.attrs = common
+    out.attrs["points"] = len(ids)
+    return out
+
+
+def _same(a: Any, b: Any) -> bool:
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray) or isinstance(a, list):
+        return np.array_equal(np.asarray(a), np.asarray(b))
+    return bool(a == b)
+
+
 def kept(run: xr.Dataset, store: str) -> xr.Dataset:
     """What is written of ``run`` for storage kind ``store``."""
     if check_kind(store) == "full":
@@ -94,9 +163,10 @@ def kept(run: xr.Dataset, store: str) -> xr.Dataset:
     return summary(run)
 
 
-def sections(path: str | os.PathLike[str]) -> xr.Dataset:
-    """The Poincare section of the point stored at ``path`` (a run file of either kind),
-    as :func:`gearpipe.poincare.sample` gives it: every coordinate along dim ``section``,
+def sections(path: str | os.PathLike[str], point: str | None = None) -> xr.Dataset:
+    """The Poincare section of the point stored at ``path`` (a run file of either kind;
+    for a chunk file of a summary sweep, its point ``point``), as
+    :func:`gearpipe.poincare.sample` gives it: every coordinate along dim ``section``,
     coordinate ``section_time`` (s), attributes ``section_period_s`` and ``section_phase``.
 
     A full run is sampled (once per revolution of the driven gear); a summary is read back.
@@ -107,7 +177,15 @@ def sections(path: str | os.PathLike[str]) -> xr.Dataset:
     ds = dataset.read(path)
     if "time" in ds.dims:
         return poincare.sample(ds)
-    names = [str(v) for v in ds.data_vars if str(v).startswith(_SECTION)]
+    if "point" in ds.dims:
+        if point is None:
+            raise ValueError(f"{path}: a chunk of {ds.sizes['point']} points: name the point")
+        one = ds.sel(point=point)
+        ds = one.isel(section=slice(0, int(one["n_sections"]))).drop_vars("point")
+        ds.attrs.update({k: one[k].item() for k in ("section_period_s", "section_phase")
+                         if k in one.data_vars})  # fmt: skip
+    names = [str(k) for k, v in ds.data_vars.items()
+             if str(k).startswith(_SECTION) and "section" in v.dims]  # fmt: skip
     out = ds[names].rename({n: n.removeprefix(_SECTION) for n in names})
     out = out.drop_vars([c for c in out.coords if c != "section_time"])
     out.attrs = {"section_period_s": ds.attrs["section_period_s"],

@@ -103,6 +103,14 @@ def single_spectrum(experiment):
     return spectrum_path(experiment, point)
 
 
+def waterfall_inputs(sweep):
+    """The spectra a sweep's waterfall stacks: one per point, or one waterfall per chunk
+    of a summary sweep (gearpipe.stack.merge)."""
+    if STORE[sweep] == "summary":
+        return [spectrum_path(sweep, batch.label(ids)) for ids in CHUNKS[sweep]]
+    return [spectrum_path(sweep, p) for p in POINTS[sweep]]
+
+
 def waterfall_path(sweep):
     return f"results/waterfall/{sweep}.nc"
 
@@ -145,7 +153,7 @@ REPORT_INPUTS |= {waterfall_path(s) for s in SWEEPS} | set(FIGURE_FILES[::2])  #
 
 def consumers(path):
     """The result files built directly from ``path`` (the edges of the rules below): a
-    run's are the spectra of its chunk (one job), a summary run's none (its spectra are
+    run's are the spectra of its chunk (one job), a summary chunk's none (its spectra are
     written beside it by the same job)."""
     kind, exp = (*Path(path).parts, "", "")[1:3]
     chunk = CHUNK_OF.get((exp, Path(path).stem), [])

@@ -28,7 +28,8 @@ for _exp, _chunks in CHUNKS.items():
 
         rule:
             # Static equilibrium, RK4 integration and the NetCDF of each point of a chunk;
-            # for a summary experiment also the point's spectra (its time series is not kept).
+            # a summary experiment's chunk: one file of its points' summaries and one of
+            # their spectra (the time series is not kept), gearpipe.storage
             name:
                 f"simulate_{_exp}_{_label}"
             group:
@@ -37,16 +38,20 @@ for _exp, _chunks in CHUNKS.items():
                 warm="results/.numba_cache/warm.txt",  # not ancient: see docs/decisions.md D11
                 code=SUMMARY_CODE if _summary else RUN_CODE,
             output:
-                runs=[run_path(_exp, p) for p in _ids],
-                spectra=[temp(spectrum_path(_exp, p)) for p in _ids] if _summary else [],
-                sidecars=[temp(spectrum_path(_exp, p) + ".sha256") for p in _ids]
-                if _summary else [],
+                # a summary chunk: one file of its points, and its spectra's waterfall
+                runs=[run_path(_exp, _label)] if _summary else [run_path(_exp, p) for p in _ids],
+                spectra=[temp(spectrum_path(_exp, _label))] if _summary else [],
+                sidecars=[temp(spectrum_path(_exp, _label) + ".sha256")] if _summary else [],
             params:
                 configs=[experiments.config_yaml(POINTS[_exp][p]) for p in _ids],
+                ids=list(_ids),
                 store=STORE[_exp],
+                axis=experiments.sweep_axis(_exp),
                 settings=SPECTRUM_SETTINGS if _summary else {},
                 version=VERSION,
             threads: THREADS
+            # the longest chains (a large chunk -> its spectra -> waterfall -> figure) first
+            priority: len(_ids)
             log:
                 f"results/logs/simulate/{_exp}/{_label}.log",
             benchmark:

@@ -1,7 +1,7 @@
 # Amplitude spectra of every run, a chunk per job (the chunks of the runs), and the
 # waterfalls (3D spectra) of every sweep. A new spectrum window reruns only these.
 # A summary experiment (sweep.store: summary) keeps no time series: its spectra come from
-# its simulate chunks (temporary files, kept once, in the waterfall).
+# its simulate chunks (a temporary waterfall per chunk, merged into the sweep's).
 
 
 for _exp, _chunks in CHUNKS.items():
@@ -24,6 +24,7 @@ for _exp, _chunks in CHUNKS.items():
             params:
                 settings=SPECTRUM_SETTINGS,
                 version=VERSION,
+            priority: len(_ids)
             log:
                 f"results/logs/spectrum/{_exp}/{_label}.log",
             benchmark:
@@ -35,15 +36,16 @@ for _exp, _chunks in CHUNKS.items():
 rule waterfall:
     """A sweep's spectra stacked along the swept parameter (a real coordinate with units)."""
     input:
-        spectra=lambda w: [spectrum_path(w.sweep, p) for p in POINTS[w.sweep]],
-        # a summary sweep's spectra are temporary: their sidecars go with them
-        sidecars=lambda w: [spectrum_path(w.sweep, p) + ".sha256" for p in POINTS[w.sweep]]
+        # a summary sweep's: the (temporary) waterfalls of its chunks, with their sidecars
+        spectra=lambda w: waterfall_inputs(w.sweep),
+        sidecars=lambda w: [f + ".sha256" for f in waterfall_inputs(w.sweep)]
         if STORE[w.sweep] == "summary" else [],
         code=code_inputs("gearpipe.pipeline.waterfall_file"),
     output:
         "results/waterfall/{sweep}.nc",
     params:
         axis=lambda w: experiments.sweep_axis(w.sweep),
+        chunked=lambda w: STORE[w.sweep] == "summary",
         version=VERSION,
     log:
         "results/logs/waterfall/{sweep}.log",

@@ -5,8 +5,9 @@ from gearpipe import batch, pipeline
 pipeline.start_log(snakemake.log[0])  # noqa: F821 - injected by Snakemake
 params, output = snakemake.params, snakemake.output  # noqa: F821
 if params.store == "summary":
-    batch.simulate_summary_chunk(params.configs, list(output.runs), list(output.spectra),
-                                 params.settings, threads=snakemake.threads)  # noqa: F821
+    batch.simulate_summary_chunk(params.configs, params.ids, output.runs[0], output.spectra[0],
+                                 params.settings, params.axis,
+                                 threads=snakemake.threads)  # noqa: F821
 else:
     batch.simulate_chunk(params.configs, list(output.runs), params.store,
                          threads=snakemake.threads)  # noqa: F821

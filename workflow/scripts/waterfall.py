@@ -8,4 +8,5 @@ with integrity.one_line_errors():
         list(snakemake.input.spectra),  # noqa: F821
         snakemake.params.axis,  # noqa: F821
         snakemake.output[0],  # noqa: F821
+        chunked=snakemake.params.chunked,  # noqa: F821
     )
