@@ -11,6 +11,9 @@ rule figure:
     params:
         model=lambda w: base_model() if FIGURES[w.figure].model else {},
         version=VERSION,
+    # as soon as its inputs are there, after the runs and spectra of the longest chains
+    # (1000 + points): the end of the workflow waits for no figure drawn late
+    priority: 1000
     log:
         "results/logs/figures/{figure}.log",
     benchmark:

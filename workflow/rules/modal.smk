@@ -21,6 +21,7 @@ rule modal_modes:
     params:
         model=lambda w: base_model(),
         version=VERSION,
+    priority: 1000  # the report waits for it (see rule figure)
     log:
         "results/logs/modal/modes.log",
     script:
@@ -38,6 +39,7 @@ rule modal_campbell:
     params:
         model=lambda w: base_model(),
         version=VERSION,
+    priority: 1000  # the report waits for it (see rule figure)
     log:
         "results/logs/modal/campbell.log",
     script:

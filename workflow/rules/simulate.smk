@@ -50,8 +50,9 @@ for _exp, _chunks in CHUNKS.items():
                 settings=SPECTRUM_SETTINGS if _summary else {},
                 version=VERSION,
             threads: THREADS
-            # the longest chains (a large chunk -> its spectra -> waterfall -> figure) first
-            priority: len(_ids)
+            # the longest chains first (a large chunk -> its spectra -> waterfall -> figure);
+            # then what their results wait for (rules figure, waterfall: 1000)
+            priority: 1000 + len(_ids)
             log:
                 f"results/logs/simulate/{_exp}/{_label}.log",
             benchmark:

@@ -24,7 +24,7 @@ for _exp, _chunks in CHUNKS.items():
             params:
                 settings=SPECTRUM_SETTINGS,
                 version=VERSION,
-            priority: len(_ids)
+            priority: 1000 + len(_ids)
             log:
                 f"results/logs/spectrum/{_exp}/{_label}.log",
             benchmark:
@@ -47,6 +47,7 @@ rule waterfall:
         axis=lambda w: experiments.sweep_axis(w.sweep),
         chunked=lambda w: STORE[w.sweep] == "summary",
         version=VERSION,
+    priority: 1000  # as soon as its spectra are there (see rule figure)
     log:
         "results/logs/waterfall/{sweep}.log",
     benchmark:

@@ -44,11 +44,15 @@ _METADATA = {
 
 
 def save(fig: Figure, outputs: Sequence[str | os.PathLike[str]]) -> None:
-    """Save ``fig`` to each path (format from the suffix; PNG at :data:`DPI`), atomically."""
-    for out in outputs:
+    """Save ``fig`` to each path (format from the suffix; PNG at :data:`DPI`), atomically.
+    The layout (constrained layout) is computed by the first save and kept for the others,
+    so that every format shows the same arrangement (and it is not solved twice)."""
+    for i, out in enumerate(outputs):
         fmt = Path(out).suffix.lstrip(".").lower()
         with replacing(out, suffix=f".{fmt}") as tmp:
             fig.savefig(tmp, format=fmt, dpi=DPI, metadata=_METADATA.get(fmt))
+        if i == 0:
+            fig.set_layout_engine("none")
     plt.close(fig)
 
 
