@@ -55,9 +55,11 @@ def _float32(ds: Any) -> Any:
     """``ds`` with its variables along ``frequency`` stored as float32 (7 significant
     digits): the spectra of a summary sweep (docs/decisions.md)."""
     import numpy as np
+    import xarray as xr
 
-    return ds.assign({k: v.astype(np.float32) for k, v in ds.data_vars.items()
-                      if "frequency" in v.dims})  # fmt: skip
+    v = ds.variables  # Variables, not DataArrays: 1 ms instead of 9 for a run's spectra
+    return ds.assign({k: xr.Variable(v[k].dims, v[k].values.astype(np.float32), v[k].attrs)
+                      for k in ds.data_vars if "frequency" in v[k].dims})  # fmt: skip
 
 
 def simulate_chunk(
@@ -170,7 +172,7 @@ def simulate_summary_chunk(
     waterfall = stack.waterfall_of([d[1] for d in done], axis)
     written = dataset.write(summaries, output)
     try:
-        dataset.write(waterfall, spectra)
+        dataset.write(waterfall, spectra, compress=False)  # temporary: merged, then removed
     except BaseException:
         written.unlink(missing_ok=True)
         from .integrity import sidecar

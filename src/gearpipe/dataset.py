@@ -56,6 +56,8 @@ SCALAR_COORDS = (
     ("gamma02", "bearing2.gamma0", "m", "radial clearance of bearing set II"),
     ("Td", "Td", "N m", "input torque"),
 )
+#: libyaml's dumper where PyYAML has it (the same text as yaml.safe_dump, in a tenth the time)
+_DUMPER = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
 _ENCODING = {"zlib": True, "complevel": 4, "shuffle": True}
 #: variables with fewer elements are stored contiguous, uncompressed: HDF5 spends about
 #: 0.5 ms creating each chunked, filtered variable, most of a summary file's write (its
@@ -141,7 +143,7 @@ def build(
         "fm_Hz": d.fm,
         "frequencies_note": "f1, f2 rotational (n/60); f3, f4 variable-compliance of bearing "
         "sets I, II (Nb w_cage / 2 pi); fm mesh (n1 z1/60); all in Hz",
-        "derived": yaml.safe_dump(d.as_dict(), sort_keys=False),
+        "derived": yaml.dump(d.as_dict(), Dumper=_DUMPER, sort_keys=False),
         "derived_note": "quantities derived from config (gearpipe.params.Derived): SI units, "
         "frequencies in Hz, n2 in rpm (revolutions per minute)",
     }
@@ -151,13 +153,15 @@ def build(
     return xr.Dataset(data, coords=coords, attrs=attrs)
 
 
-def write(ds: xr.Dataset, path: str | os.PathLike[str]) -> Path:
+def write(ds: xr.Dataset, path: str | os.PathLike[str], compress: bool = True) -> Path:
     """Write ``ds`` to NetCDF4 at ``path`` atomically (temporary file, then rename) and seal
     it with its SHA-256 sidecar ``<path>.sha256`` (:mod:`gearpipe.integrity`). Data
-    variables of :data:`COMPRESS_MIN` elements or more are compressed (zlib, shuffle);
-    coordinates get no ``_FillValue`` (CF 2.5.1)."""
+    variables of :data:`COMPRESS_MIN` elements or more are compressed (zlib, shuffle)
+    unless ``compress`` is false (a temporary file read once); coordinates get no
+    ``_FillValue`` (CF 2.5.1)."""
     encoding: dict[str, dict[str, Any]] = {
-        name: dict(_ENCODING) if v.size >= COMPRESS_MIN else {} for name, v in ds.data_vars.items()
+        name: dict(_ENCODING) if compress and v.size >= COMPRESS_MIN else {}
+        for name, v in ds.data_vars.items()
     }
     for name in ds.coords:
         encoding[str(name)] = {"_FillValue": None}

@@ -158,20 +158,22 @@ def run(cfg: DictConfig | Mapping[str, Any],
     ds = dataset.build(times, states, forces, config, to_yaml(config), d, extra)
     # static equilibrium, rigid-body mode and component: what consumers would recompute
     scales = coordinate_scales(q0, p)
+    more: dict[str, Any] = {}  # added in one merge (each ds[name] = ... copies the Dataset)
     for i, name in enumerate(K.COORDS):
         unit = "rad" if name.startswith("theta") else "m"
-        ds[f"{name}_static"] = ((), float(q0[i]), {
+        more[f"{name}_static"] = ((), float(q0[i]), {
             "units": unit, "long_name": f"static equilibrium of {name} (initial state)",
             "divergence_limit": factor * float(scales[i]),
             "divergence_limit_note": f"largest allowed deviation from it ({unit})"})  # fmt: skip
     u, w = rigid_body_projection(static_parameters(p))
     for i in (K.I_THD, K.I_TH1, K.I_TH2, K.I_THL):
-        ds[f"rigid_body_mode_{K.COORDS[i]}"] = ((), float(u[i] / u[K.I_TH2]), {
+        more[f"rigid_body_mode_{K.COORDS[i]}"] = ((), float(u[i] / u[K.I_TH2]), {
             "units": "1", "long_name": f"{K.COORDS[i]} component of the torsional rigid-body "
             "mode (rad per rad of theta2)"})  # fmt: skip
-    ds["theta_rigid"] = ("time", states[:, : K.NDOF] @ w * u[K.I_TH2], {
+    more["theta_rigid"] = ("time", states[:, : K.NDOF] @ w * u[K.I_TH2], {
         "units": "rad", "long_name": "torsional rigid-body component of the configuration "
         "(u^T M q / u^T M u, as an angle of the driven gear)"})  # fmt: skip
+    ds = ds.assign(more)
     log.debug("integrated %d steps in %.3f s", grid.n_steps, elapsed)
     return ds
 

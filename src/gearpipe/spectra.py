@@ -14,6 +14,7 @@ low (scalloping); the flat-top window less than 0.1 %. The resolution is 1/(N / 
 from __future__ import annotations
 
 import datetime as _dt
+import functools
 from collections.abc import Mapping, Sequence
 from typing import Any
 
@@ -44,15 +45,19 @@ _COSINE_SUMS = {
 }
 
 
+@functools.lru_cache(maxsize=8)
 def window(name: str, n: int) -> np.ndarray:
     """Periodic (DFT-even) window of ``n`` samples: ``hann``, ``boxcar`` or ``flattop``
-    (as ``scipy.signal.get_window(name, n)``, without importing scipy.signal's 0.6 s)."""
+    (as ``scipy.signal.get_window(name, n)``, without importing scipy.signal's 0.6 s).
+    Computed once per (name, n) and read-only: the 16 spectra of a run share it."""
     try:
         coefficients = _COSINE_SUMS[name]
     except KeyError:
         raise ValueError(f"window {name!r}: not one of {sorted(_COSINE_SUMS)}") from None
     phase = 2.0 * np.pi * np.arange(n) / n
-    return sum((-1) ** k * a * np.cos(k * phase) for k, a in enumerate(coefficients))
+    w = sum((-1) ** k * a * np.cos(k * phase) for k, a in enumerate(coefficients))
+    w.flags.writeable = False
+    return w
 
 
 def amplitude_spectrum(

@@ -117,37 +117,56 @@ def _attr_variable(name: str, values: list[Any]) -> tuple[tuple[str, ...], Any, 
 
 def stack(summaries: list[xr.Dataset], ids: list[str]) -> xr.Dataset:
     """The summaries of a chunk's points (:func:`summary`, point ``ids[i]`` the i-th) in one
-    Dataset along dim ``point`` (see the module docstring)."""
+    Dataset along dim ``point`` (see the module docstring), stacked with numpy (xarray's
+    concat of a hundred Datasets costs 6 ms a point)."""
     if len(summaries) != len(ids) or not ids:
         raise ValueError("stack: one point id per summary, at least one")
+    first = summaries[0]
+    for s in summaries[1:]:
+        if set(s.variables) != set(first.variables):
+            raise ValueError("stack: the summaries do not hold the same variables")
     counts = [s.sizes.get("section", 0) for s in summaries]
-    padded = [s.pad(section=(0, max(counts) - c)) if c < max(counts) else s
-              for s, c in zip(summaries, counts, strict=True)]  # fmt: skip
+    width = max(counts)
+
+    def column(name: str) -> tuple[tuple[str, ...], np.ndarray]:
+        """Variable ``name`` of every point along ``point`` (sections padded with NaN)."""
+        dims = first.variables[name].dims
+        rows = [np.asarray(s.variables[name].values) for s in summaries]
+        if "section" in dims:
+            if dims != ("section",):
+                raise ValueError(f"stack: {name} has dims {dims}")
+            out = np.full((len(rows), width), np.nan)
+            for k, r in enumerate(rows):
+                out[k, : r.size] = r
+            return ("point", "section"), out
+        return ("point", *dims), np.stack(rows)
+
+    data = {str(k): (*column(str(k)), dict(first.variables[k].attrs)) for k in first.data_vars}
+    coords: dict[str, Any] = {}
+    for k in first.coords:
+        dims, values = column(str(k))
+        attrs = dict(first.variables[k].attrs)
+        if dims == ("point",) and all(_same(v, values[0]) for v in values):
+            coords[str(k)] = ((), values[0], attrs)  # shared by every point: scalar
+        else:
+            coords[str(k)] = (dims, values, attrs)
+    coords["point"] = ("point", np.array(ids, dtype=object),
+                       {"long_name": "point of the sweep", "units": "1"})
+    data["n_sections"] = ("point", np.array(counts, dtype=np.int32),
+                          {"units": "1", "long_name": "Poincare sections of each point "
+                           "(section_<name> is NaN beyond them)"})  # fmt: skip
     common, varying = {}, {}
-    for key in summaries[0].attrs:
+    for key in dict.fromkeys(k for s in summaries for k in s.attrs):
         values = [s.attrs.get(key) for s in summaries]
         if key != "config" and all(_same(v, values[0]) for v in values):
             common[key] = values[0]
         else:
             varying[key] = values
-    for key in {k for s in summaries for k in s.attrs} - set(summaries[0].attrs):
-        varying[key] = [s.attrs.get(key) for s in summaries]
-    bare = [s.copy(deep=False) for s in padded]
-    for s in bare:
-        s.attrs = {}  # the chunk's attributes are set below
-    out = xr.concat(bare, dim="point", data_vars="all", coords="different", compat="equals",
-                    join="outer", combine_attrs="override")
-    out = out.assign_coords(point=("point", list(ids), {"long_name": "point of the sweep",
-                                                         "units": "1"}))
-    out["n_sections"] = ("point", np.array(counts, dtype=np.int32),
-                            {"units": "1", "long_name": "Poincare sections of each point "
-                             "(section_<name> is NaN beyond them)"})
     for key, values in varying.items():
-        out[key] = _attr_variable(key, values)
-    out["config"].attrs["long_name"] = "resolved configuration of each point (YAML)"
-    out.attrs = common
-    out.attrs["points"] = len(ids)
-    return out
+        data[key] = _attr_variable(key, values)
+    data["config"][2]["long_name"] = "resolved configuration of each point (YAML)"
+    common["points"] = len(ids)
+    return xr.Dataset(data, coords=coords, attrs=common)
 
 
 def _same(a: Any, b: Any) -> bool:
