@@ -11,18 +11,24 @@ STAMP  := $(VENV)/.installed
 env: $(STAMP)
 
 # uv (pinned and hashed in the lock itself) installs the hashed lock in seconds; where uv
-# cannot be installed, pip installs the same lock (1-3 min).
+# cannot be installed, pip installs the same lock (1-3 min). Both compile the bytecode at
+# install (uv does not by default): where PYTHONDONTWRITEBYTECODE is set, as on this
+# machine, every job would otherwise recompile what it imports (matplotlib and xarray: 3 s
+# instead of 1 s a process). The package's own modules are compiled too (src/, beside
+# numba's cache); an edited module is recompiled by Python itself (its .pyc is stale).
 $(STAMP): environment.lock pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	sed -n '/^uv==/,/# via/p' environment.lock > $(VENV)/uv-requirement.txt
 	if $(PY) -m pip install --quiet --require-hashes -r $(VENV)/uv-requirement.txt; then \
-		$(VENV)/bin/uv pip install --quiet --python $(PY) --require-hashes -r environment.lock && \
+		$(VENV)/bin/uv pip install --quiet --compile-bytecode --python $(PY) --require-hashes \
+			-r environment.lock && \
 		$(VENV)/bin/uv pip install --quiet --python $(PY) --no-deps -e . ; \
 	else \
 		echo "uv not available: installing with pip" >&2 && \
 		$(PY) -m pip install --quiet --require-hashes -r environment.lock && \
 		$(PY) -m pip install --quiet --no-deps -e . ; \
 	fi
+	$(PY) -m compileall -q src
 	touch $@
 
 # The main job: every figure, table and the validation report (Snakefile).
