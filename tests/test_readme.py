@@ -192,6 +192,19 @@ def _waterfall(path: Path) -> None:
     spectra.waterfall(sps, E.sweep_axis("speed")).to_netcdf(path, engine="netcdf4")
 
 
+def _summary_chunk(path: Path) -> None:
+    """A chunk file of the fine sweep (summary storage) at the README's path: three short
+    points at n1 = 400, 500, 600 r/min."""
+    from gearpipe import batch
+    from gearpipe import experiments as E
+
+    pts = E.points("speed_fine", ["model.n1=400,500,600", "solver.t_end=0.06",
+                                  "solver.t_keep=0.03"])  # fmt: skip
+    path.parent.mkdir(parents=True, exist_ok=True)
+    batch.simulate_summary_chunk([E.config_yaml(q) for q in pts], [q.id for q in pts], path,
+                                 path.with_suffix(".spectra.nc"), E.spectrum_settings(), "n1")
+
+
 #: README Python blocks that are wrong as written: first line -> (the error they must still
 #: raise, the reason); they xfail only with that error and fail once they run
 BROKEN: dict[str, tuple[str, str]] = {}  # first line of a block -> (its known error, why)
@@ -207,6 +220,9 @@ def test_python_example_runs(block: list[str], tmp_path: Path) -> None:
     subprocess.run([sys.executable, "-m", "gearpipe.simulate", "output=run.nc", *SHORT],
                    cwd=tmp_path, env=_env(), check=True, capture_output=True)  # fmt: skip
     _waterfall(tmp_path / "results/waterfall/speed.nc")
+    for chunk in {m for line in (x for b in session for x in b)
+                  for m in re.findall(r"results/runs/speed_fine/\d+_\d+\.nc", line)}:
+        _summary_chunk(tmp_path / chunk)
     script = tmp_path / "example.py"
     script.write_text("import matplotlib\nmatplotlib.use('Agg')\ndel matplotlib\n"
                       + "\n".join(line for b in session for line in b) + "\n")  # fmt: skip

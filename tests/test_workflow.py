@@ -54,8 +54,8 @@ def job_counts(out: str) -> dict[str, int]:
     return counts
 
 
-def n_chunks(experiments: list[str], size: int = 100) -> int:
-    """Chunks of the experiments' points (conf/pipeline/defaults.yaml: 100 a chunk)."""
+def n_chunks(experiments: list[str], size: int = 126) -> int:
+    """Chunks of the experiments' points (conf/pipeline/defaults.yaml: 126 a chunk)."""
     return sum(len(batch.chunks([p.id for p in E.points(e)], size)) for e in experiments)
 
 
@@ -217,6 +217,32 @@ def test_damaged_results_heal_in_one_invocation(tiny: Path) -> None:
     r = snakemake("-n", "figures", "--configfile", str(TINY), cwd=tiny)
     assert r.returncode == 0 and "Nothing to be done" in r.stdout, r.stdout
     assert "damaged" not in r.stderr
+
+
+@pytest.mark.workflow
+@pytest.mark.slow
+def test_tiny_summary_sweep_writes_a_file_per_chunk(tiny: Path) -> None:
+    """The on-request fine sweep (summary storage) in the tiny tree: one run file per chunk
+    with its points along ``point``, each with its configuration; its temporary chunk
+    spectra are gone once merged; the waterfall has a row per point along n1; a second
+    invocation has nothing to do."""
+    target = "results/waterfall/speed_fine.nc"
+    r = snakemake("-j2", "--configfile", str(TINY), "--", target, cwd=tiny, timeout=900)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    points = [p.id for p in E.points("speed_fine", ["model.n1=300,600,900"])]
+    (label,) = [batch.label(ids) for ids in batch.chunks(points, 126)]
+    runs = sorted((tiny / "results" / "runs" / "speed_fine").glob("*.nc"))
+    assert [f.name for f in runs] == [f"{label}.nc"]
+    with xr.open_dataset(runs[0]) as ds:
+        assert ds.sizes["point"] == 3 and list(ds.n1.values) == [300.0, 600.0, 900.0]
+        assert "time" not in ds.dims and ds.attrs["store"] == "summary"
+        assert "n1: 300.0" in str(ds.config.values[0])
+        assert int(ds.n_sections.min()) >= 1
+    assert not list((tiny / "results" / "spectra").glob("speed_fine/*"))
+    with xr.open_dataset(tiny / target) as w:
+        assert list(w.n1.values) == [300.0, 600.0, 900.0] and w.x1.dims == ("n1", "frequency")
+    r = snakemake("-n", "--configfile", str(TINY), "--", target, cwd=tiny)
+    assert r.returncode == 0 and "Nothing to be done" in r.stdout, r.stdout
 
 
 def test_committed_gallery_has_every_figure_under_200_kB() -> None:
