@@ -51,6 +51,8 @@ def previous_kernel(commit: str):
     src = subprocess.run(["git", "-C", str(ROOT), "show", f"{commit}:src/gearpipe/kernel.py"],
                          check=True, capture_output=True, text=True).stdout  # fmt: skip
     src = src.replace("cache=True", "cache=False")
+    # the package's own imports (e.g. ``from .coordinates import COORDS``) from the package
+    src = src.replace("from . import ", "from gearpipe import ").replace("from .", "from gearpipe.")
     path = Path(tempfile.mkdtemp()) / f"kernel_{commit}.py"
     path.write_text(src)
     spec = importlib.util.spec_from_file_location(path.stem, path)
