@@ -40,7 +40,7 @@ gallery: $(STAMP)
 	$(VENV)/bin/snakemake -j$(JOBS) gallery
 
 # pytest-xdist workers: TEST_JOBS=2 runs whole files on two workers (tests/conftest.py
-# warms numba first; full suite 7 min on a fresh clone of an idle 2-core machine, 2026-12-15); TEST_JOBS=0
+# warms numba first; full suite 5 min on a fresh clone of the 2-core machine, 2026-12-15); TEST_JOBS=0
 # runs the suite in the pytest process itself
 TEST_JOBS ?= 2
 test: $(STAMP)
