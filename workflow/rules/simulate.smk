@@ -17,6 +17,9 @@ rule warm_numba:
         "results/logs/warm_numba.log",
     params:
         version=VERSION,
+    # the RK4 loop in a second process while this one compiles the rest (D18); first of all
+    threads: 2
+    priority: 2000
     script:
         "../scripts/warm_numba.py"
 
