@@ -17,17 +17,19 @@ suspicious per module from those files. mutmut's own config (``[tool.mutmut]`` o
 pyproject.toml, read by 2.5.1 through ``toml``) holds the defaults for a plain
 ``mutmut run``; this script passes everything explicitly.
 
-A *scope* limits the mutated lines of a large module to some of its functions (by name,
-found with ``ast`` on the current source, so it follows edits): for ``validation`` the check
-logic, not the report plumbing. mutmut 2.5.1 supports a line whitelist only through a patch
-file (``--use-patch-file``, which needs the ``whatthepatch`` package, not in
-environment.lock); this script hands mutmut the same whitelist in-process instead.
+A *scope* limits the mutated lines of a module to some of its functions (by name, found
+with ``ast`` on the current source, so it follows edits): for ``measures`` all but ``fmt``,
+the report's number format. ``TEXT_LINES_OUT`` also leaves out the lines whose code is all
+inside f-strings (``claim_checks``: the report's sentences). mutmut 2.5.1 supports a line
+whitelist only through a patch file (``--use-patch-file``, which needs the ``whatthepatch``
+package, not in environment.lock); this script hands mutmut the same whitelist in-process.
 Do not run ``mutmut show`` (or ``results``) in a scratch copy while its run is going: it
 re-reads the source, which is mutated at that moment, into the cache, and mutmut then fails
 on that line ("Attribute Mutant.line is required").
 
-``skip_types`` leaves out mutation types per module (for ``validation``: ``string`` and
-``fstring``, which there only change the report's wording; ``--all-types`` keeps them).
+``skip_types`` leaves out mutation types per module (for the check modules
+``claim_checks``, ``measures``, ``lines``, ``torque_fit``: ``string`` and ``fstring``, which
+there only change the report's wording; ``--all-types`` keeps them).
 
 Numba: ``--jit on`` recompiles the kernel for every mutant of ``kernel.py`` (the on-disk
 cache is keyed on the source file); ``--jit off`` sets ``NUMBA_DISABLE_JIT=1`` so the same
@@ -62,25 +64,40 @@ COPY = ("src", "tests", "conf", "workflow", "profiles", "benchmarks", "Snakefile
 #: modules whose tests run the kernel as plain Python under ``--jit auto``
 JIT_OFF = {"kernel"}
 #: mutation types left out per module (see the module docstring)
-SKIP_TYPES = {"validation": "string,fstring"}
+SKIP_TYPES = {m: "string,fstring" for m in ("claim_checks", "measures", "lines", "torque_fit")}
 
-#: module -> (tests run against its mutants, functions to mutate or None for the whole file)
-_VALIDATION_TESTS = [
-    "tests/test_validation_checks.py",
+#: the claims' check logic, in the modules it lives in since validation.py was split
+#: (validation.py itself is now only the ``evaluate`` loop; claims.py and claims_schema.py
+#: load and validate the claims file, tested by tests/test_validation.py's schema tests).
+#: Every check kind is tested on small synthetic results (tests/test_validation_checks.py,
+#: tests/test_claim_checks_mutants.py); no test here runs the pipeline.
+_CHECK_TESTS = ["tests/test_validation_checks.py", "tests/test_claim_checks_mutants.py"]
+_CLAIM_CHECKS_TESTS = [
+    *_CHECK_TESTS, "tests/test_validation_lines.py", "tests/test_report_campbell.py",
     *(f"tests/test_validation.py::test_{t}" for t in (
-        "frequency_expressions", "fill_leaves_missing_values_readable",
-        "line_visibility_of_a_sine", "spearman_and_misfit",
-        "torque_fit_finds_the_torque_of_linear_levels")),
+        "rigid_drift_reads_the_runs_rigid_body_part", "a_missing_run_field_is_a_clear_error")),
 ]
-#: the check logic of validation.py (not claims loading, the report's text or plumbing)
-_VALIDATION_SCOPE = [
-    "frequency", "derived_frequencies", "_tol", "line_amplitude", "line_visibility", "_stat",
-    "measure", "sweep_line", "spearman", "_freq_args", "_peak", "check_peak_present",
-    "check_peak_absent", "check_dominant_peak", "_measure_of", "check_amplitude_ratio",
-    "check_growth_ratio", "check_sign", "check_order_of_magnitude", "check_derived_frequency",
-    "check_trend", "check_jump", "log_misfit", "torque_fit", "_fit_signals", "check_torque_fit",
-    "check_natural_frequency", "check_measure", "run_check",
+_MEASURES_TESTS = [
+    *_CHECK_TESTS,
+    *(f"tests/test_validation.py::test_{t}" for t in (
+        "line_visibility_of_a_sine", "spearman_and_misfit")),
 ]
+_LINES_TESTS = [
+    "tests/test_validation_lines.py", *_CHECK_TESTS, "tests/test_figure_labels.py",
+    "tests/test_validation.py::test_frequency_expressions",
+]
+_TORQUE_FIT_TESTS = [
+    *(f"tests/test_validation.py::test_{t}" for t in (
+        "spearman_and_misfit", "torque_fit_finds_the_torque_of_linear_levels")),
+    *_CHECK_TESTS,
+]
+#: measures.py without ``fmt`` (the report's number format, 3 significant digits: wording)
+_MEASURES_SCOPE = ["line_amplitude", "line_visibility", "_stat", "measure", "sweep_line",
+                   "spearman"]
+#: modules whose lines holding code only inside f-strings are not mutated: there a number
+#: or operator changes only the report's wording (``100 * v['rel']`` of "% of the largest
+#: line", the digits of a ``:.2g``), never a verdict or an evidence value
+TEXT_LINES_OUT = {"claim_checks"}
 
 #: module -> (tests run against its mutants, functions to mutate or None for the whole file)
 MODULES: dict[str, tuple[list[str], list[str] | None]] = {
@@ -89,7 +106,10 @@ MODULES: dict[str, tuple[list[str], list[str] | None]] = {
                  "test_odd_length_window_grid_and_on_bin_amplitudes",
                  "tests/test_offdefault.py::test_odd_length_run_spectrum_dataset",
                  "tests/test_offdefault.py::test_two_samples_are_the_shortest_spectrum"], None),
-    "validation": (_VALIDATION_TESTS, _VALIDATION_SCOPE),
+    "claim_checks": (_CLAIM_CHECKS_TESTS, None),
+    "measures": (_MEASURES_TESTS, _MEASURES_SCOPE),
+    "lines": (_LINES_TESTS, None),
+    "torque_fit": (_TORQUE_FIT_TESTS, None),
     # the mesh fields of build() are tested on synthetic columns (test_dataset_build.py),
     # not through test_mesh.py's long option runs
     "dataset": (["tests/test_dataset_build.py", "tests/test_dataset.py",
@@ -132,6 +152,27 @@ def function_lines(path: Path, names: list[str]) -> set[int]:
     return lines
 
 
+def text_only_lines(path: Path) -> set[int]:
+    """1-based numbers of the lines of ``path`` whose mutable code (operators, comparisons,
+    numbers, ``True``/``False``/``None``, ``and``/``or``, ``in``/``is``) all sits inside
+    f-strings: there a mutant changes only a text."""
+    tree = ast.parse(path.read_text())
+    inside: set[int] = set()
+    outside: set[int] = set()
+    mutable = (ast.BinOp, ast.Compare, ast.BoolOp, ast.UnaryOp, ast.AugAssign, ast.Constant,
+               ast.Break, ast.Continue)
+
+    def visit(node: ast.AST, in_text: bool) -> None:
+        if isinstance(node, mutable) and not (
+                isinstance(node, ast.Constant) and isinstance(node.value, str)):
+            (inside if in_text else outside).add(node.lineno)
+        for child in ast.iter_child_nodes(node):
+            visit(child, in_text or isinstance(node, ast.JoinedStr))
+
+    visit(tree, False)
+    return inside - outside
+
+
 #: ``--types core``: the mutations that invert or loosen logic (comparisons and arithmetic
 #: operators, True/False/and/or/is/in keywords, numbers, and/or tests)
 CORE_TYPES = "operator,keyword,number,and_test,or_test"
@@ -161,8 +202,13 @@ def worker(module: str, jit: bool, all_types: bool, types: str | None = None,
 
     tests, scope = MODULES[module]
     path = SRC / f"{module}.py"
-    if scope is not None:
-        whitelist = {os.path.normpath(str(path)): function_lines(path, scope)}
+    limited = scope is not None or module in TEXT_LINES_OUT
+    if limited:
+        lines = (function_lines(path, scope) if scope is not None
+                 else set(range(1, len(path.read_text().split("\n")) + 1)))
+        if module in TEXT_LINES_OUT:
+            lines -= text_only_lines(path)
+        whitelist = {os.path.normpath(str(path)): lines}
         mm.read_patch_data = lambda _: whitelist  # the in-process --use-patch-file
     if not jit:
         os.environ["NUMBA_DISABLE_JIT"] = "1"
@@ -170,7 +216,7 @@ def worker(module: str, jit: bool, all_types: bool, types: str | None = None,
     enable = CORE_TYPES if types == "core" else types
     runner = f"{sys.executable} -m pytest -x -q -p no:cacheprovider {' '.join(tests)}"
     return mm.do_run(None, str(path), skip, enable, runner, "tests/", 2.0, 5.0, False, False, "",
-                     None, None, "scope" if scope is not None else None, "", True, True, True,
+                     None, None, "scope" if limited else None, "", True, True, True,
                      False)
 
 
@@ -294,7 +340,9 @@ def main() -> None:
     if a.list:
         for m, (tests, scope) in MODULES.items():
             print(f"{m}: {' '.join(tests)}" + (f"  [functions: {', '.join(scope)}]" if scope
-                                                else ""))
+                                                else "")
+                  + ("  [not the lines with code only in f-strings]" if m in TEXT_LINES_OUT
+                     else ""))
         return
     if not a.summary:
         mods = a.modules or list(MODULES)

@@ -117,6 +117,35 @@ def test_spectrum_dataset_is_self_describing() -> None:
     assert float(s.n1) == 500.0 and s.n1.attrs["units"] == "rpm"
 
 
+def test_a_run_of_two_samples_has_a_spectrum_and_one_sample_is_refused() -> None:
+    """The shortest run :func:`spectra.spectrum` accepts is two samples (0 Hz and the
+    Nyquist bin fs/2, boxcar amplitude |x0 - x1| / 2); one sample is refused by name.
+    Kills ``t.size < 2`` -> ``<= 2`` and ``< 3`` (mutation testing, module spectra)."""
+    run = fake_run(n=2)
+    s = spectra.spectrum(run, {"window": "boxcar", "detrend": True})
+    np.testing.assert_allclose(s.frequency.values, [0.0, FS / 2])
+    x = run["x1"].values
+    assert float(s["x1"][-1]) == pytest.approx(abs(x[0] - x[1]) / 2, rel=1e-12)
+    assert s.attrs["n_samples"] == 2
+    with pytest.raises(ValueError, match="fewer than two samples"):
+        spectra.spectrum(run.isel(time=[0]), {"window": "boxcar", "detrend": True})
+
+
+def test_fields_without_time_ride_along_and_time_series_do_not() -> None:
+    """A run's variables without time (``<name>_static``, read by the report from the
+    spectra) are copied with their attributes; other time series (here a contact count
+    per bearing) are not, so the spectrum has no time dimension. Kills the three mutants
+    of ``"time" not in v.dims and name not in data`` (``in``, ``name in data``, ``or``)."""
+    run = fake_run(n=64)
+    run["x1_static"] = ((), 3e-6, {"units": "m", "long_name": "static x1"})
+    run["contacts"] = (("time", "bearing"), np.ones((64, 2)), {"units": "1",
+                                                               "long_name": "contacts"})
+    s = spectra.spectrum(run, {"window": "hann", "detrend": True})
+    assert float(s["x1_static"]) == 3e-6 and s["x1_static"].attrs["units"] == "m"
+    assert "contacts" not in s and "time" not in s.dims
+    assert s["x1"].dims == ("frequency",) and s["x1"].attrs["units"] == "m"
+
+
 def test_uneven_sampling_is_refused() -> None:
     run = fake_run()
     run = run.assign_coords(time=run.time.values ** 1.01)

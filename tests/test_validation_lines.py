@@ -110,3 +110,18 @@ def test_mesh_figure_labels_are_named_lines() -> None:
         assert named[lab] == pytest.approx(hz) and L.frequency(lab, BASE) == pytest.approx(hz)
         assert L.name_of(hz, BASE, freq) == lab
     assert set(mesh_findings.MESH_LINES) <= set(drawn)
+
+
+def test_named_harmonics_stop_at_the_sixth() -> None:
+    """The report names the harmonics k * base for k = 2..6 (:data:`gearpipe.lines.HARMONICS`)
+    and no higher: 6 f3 is "6f3", 7 f3 (364 Hz, no other named line within 5 %) is unnamed.
+    Kills ``range(2, 7)`` -> ``range(2, 8)`` (mutation testing, module lines)."""
+    named = L.named_lines(BASE)
+    freq = np.arange(0.0, 2000.0, 0.25)
+    for k in L.BASE:
+        for n in range(2, 7):
+            assert named[f"{n}{k}"] == pytest.approx(n * BASE[k]), (n, k)
+        assert f"7{k}" not in named
+    assert L.name_of(6 * BASE["f3"], BASE, freq) == "6f3"
+    assert min(abs(v - 7 * BASE["f3"]) for v in named.values()) > 0.05 * 7 * BASE["f3"]
+    assert L.name_of(7 * BASE["f3"], BASE, freq) is None

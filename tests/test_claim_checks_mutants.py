@@ -1,0 +1,106 @@
+"""Check logic that mutation testing found unguarded (benchmarks/mutation.py, modules
+``claim_checks``, ``measures``, ``lines``, ``torque_fit``): each test names the mutant it
+kills, and fails with that mutant applied by hand.
+
+The results are the small synthetic Datasets of tests/test_validation_checks.py, with
+numbers chosen so that the original and the mutated code give different answers (a
+reference line of amplitude 2, not 1, where a ratio could be a product; amplitudes of
+order 1e-6, as real displacements are, where a threshold could be 1 instead of 0).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from test_validation_checks import (
+    ST,
+    Mem,
+    _dom,
+    ev,
+    run_ds,
+    spectrum_ds,
+    verdict,
+    waterfall_ds,
+)
+
+from gearpipe import validation as V
+
+X = np.array([200.0, 300.0, 400.0, 500.0, 600.0])
+F3 = np.array([40.0, 60.0, 80.0, 100.0, 120.0])
+
+
+def test_dominant_peak_ratio_is_the_line_over_the_largest(tmp_path: Path) -> None:
+    """Mutant ``a / atop`` -> ``a * atop`` (claim_checks, dominant_peak evidence): with the
+    largest line 2.0 and the f3 line 0.5 the ratio is 0.25, the product 1.0."""
+    d = Mem(tmp_path, spectra={"e": spectrum_ds({400.0: 2.0, 100.0: 0.5})})
+    e = ev(d, _dom(freq="f3"))
+    assert (e["amp_top"], e["amp"]) == (2.0, 0.5)
+    assert e["ratio"] == 0.25
+    assert "(0.25 of it)" in V.run_check(d, _dom(freq="f3"), ST)[0]
+
+
+def test_trend_cites_the_natural_frequency_nearest_the_line(tmp_path: Path) -> None:
+    """``modes_from``: the nonzero natural frequency nearest the line's frequency at the
+    peak (``nat_near_argmax``) and at the paper's position (``nat_near_paper``).
+
+    Kills (claim_checks, check_trend) ``if key in ev`` -> ``not in`` (then no key is set,
+    or the missing one is read), ``key[5:]`` -> ``key[6:]`` (the keys ``nat_near_rgmax``,
+    ``nat_near_aper``) and ``nat - ev[key]`` -> ``nat + ev[key]`` (the smallest mode, 29 Hz,
+    instead of the nearest)."""
+    natural = (0.0, 29.0, 95.0, 118.0, 700.0)
+    w = waterfall_ds("n1", X, np.array([1.0, 2.0, 3.0, 4.0, 5.0]), F3)
+    d = Mem(tmp_path, runs={"m": run_ds({"x1": np.zeros(3)}, natural=natural)},
+            waterfalls={"s": w})  # fmt: skip
+    chk = {"kind": "trend", "sweep": "s", "signal": "x1", "freq": "f3", "shape": "argmax",
+           "at": 300.0, "tol": 500.0, "modes_from": "m"}  # fmt: skip
+    e = ev(d, chk)
+    # the peak at n1 = 600 where f3 = 120 Hz: 118 Hz nearest; at n1 = 300, f3 = 60 Hz: 29 Hz
+    assert (e["f_at_argmax"], e["f_at_paper"]) == (120.0, 60.0)
+    assert e["nat_near_argmax"] == 118.0
+    assert e["nat_near_paper"] == 29.0
+    # without ``at`` (a rising trend) only the peak's neighbour is cited
+    e = ev(d, {"kind": "trend", "sweep": "s", "signal": "x1", "freq": "f3", "shape": "rising",
+               "modes_from": "m"})  # fmt: skip
+    assert e["nat_near_argmax"] == 118.0 and "nat_near_paper" not in e
+
+
+def test_jump_of_small_amplitudes(tmp_path: Path) -> None:
+    """Real line amplitudes are micrometres: a jump of 1e-6 m lines is found.
+
+    Kills (claim_checks, check_jump) ``y.max() > 0`` -> ``y.max() > 1`` (every sweep whose
+    lines stay below 1 would read ``rel = 0``: no jump)."""
+    y = 1e-6 * np.array([0.0, 1.0, 2.0, 6.0, 7.0])  # steps 1 1 4 1 (x 1e-6)
+    w = waterfall_ds("n1", X, y, F3, background=1e-9)
+    d = Mem(tmp_path, waterfalls={"s": w})
+    chk = {"kind": "jump", "sweep": "s", "signal": "x1", "freq": "f3", "min_rel": 0.1}
+    assert ev(d, chk)["rel"] == pytest.approx(4.0 / 7.0)
+    assert verdict(d, chk) == V.AGREE
+    assert verdict(d, {**chk, "min_factor": 4.001}) == V.DISAGREE
+
+
+def test_jump_of_a_line_that_is_zero_everywhere(tmp_path: Path) -> None:
+    """A line that is exactly zero along the sweep has no jump (rel 0, no 0/0).
+
+    Kills (claim_checks, check_jump) ``y.max() > 0`` -> ``>= 0``: 0/0 (a RuntimeWarning,
+    an error in the tests; nan in use)."""
+    w = waterfall_ds("n1", X, np.zeros(5), F3, background=0.0)
+    d = Mem(tmp_path, waterfalls={"s": w})
+    chk = {"kind": "jump", "sweep": "s", "signal": "x1", "freq": "f3"}
+    e = ev(d, chk)
+    assert e["rel"] == 0.0 and e["step"] == 0.0
+    assert verdict(d, chk) == V.DISAGREE
+
+
+def test_natural_frequency_keeps_a_soft_mode_below_one_hertz(tmp_path: Path) -> None:
+    """Only the rigid-body modes (0 Hz, below 1e-3 Hz) are dropped: a soft elastic mode at
+    0.8 Hz is the lowest and the nearest to a 1 Hz line.
+
+    Kills (claim_checks, check_natural_frequency) ``nat > 1e-3`` -> ``nat > 1.001``."""
+    d = Mem(tmp_path, runs={"e": run_ds({"x1": np.zeros(3)}, natural=(0.0, 0.8, 29.0, 95.0))})
+    ours, v, e = V.run_check(d, {"kind": "natural_frequency", "experiment": "e",
+                                 "near": "0.1*f1"}, ST)  # 1 Hz  # fmt: skip
+    assert v == V.NA
+    assert (e["f_nat"], e["lowest"], e["f_exc"]) == (0.8, 0.8, 1.0)
+    assert "natural frequency 0.8 Hz" in ours and "-20.0 %" in ours
