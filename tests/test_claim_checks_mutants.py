@@ -104,3 +104,31 @@ def test_natural_frequency_keeps_a_soft_mode_below_one_hertz(tmp_path: Path) -> 
     assert v == V.NA
     assert (e["f_nat"], e["lowest"], e["f_exc"]) == (0.8, 0.8, 1.0)
     assert "natural frequency 0.8 Hz" in ours and "-20.0 %" in ours
+
+
+def test_background_boundary_on_a_bin_is_left_out() -> None:
+    """At 400 Hz on a 1 Hz grid the line tolerance is 0.5 % = 2 Hz, so the background starts
+    beyond 2 Hz + 2 bins = 4 Hz, a bin: the bins at exactly 4 Hz from the line are not
+    background. Around the line the spectrum is 0.001 |f - 400|: over 4 < |f - 400| <= 25
+    (distances 5 .. 25, both sides) the median is 0.015; with the 4 Hz bins, 0.0145.
+    Kills (measures, line_visibility) ``> tol + 2 df`` -> ``>= tol + 2 df``."""
+    f = np.arange(0.0, 1201.0)
+    a = np.where(np.abs(f - 400.0) <= 30.0, 1e-3 * np.abs(f - 400.0), 1.0)
+    a[400], a[1000] = 0.9, 1.0
+    v = V.line_visibility(f, a, 400.0, 5.0, 1080.0)
+    assert v["amp"] == 0.9 and v["ref"] == 1.0
+    assert v["snr"] == pytest.approx(0.9 / 0.015, rel=1e-12)
+
+
+def test_background_on_a_grid_that_does_not_start_at_zero() -> None:
+    """A spectrum cut to 50 ... 250 Hz (1 Hz bins): the background of the 150 Hz line is
+    the median over 3.5 < |f - 150| <= 25 Hz, as on a full grid (the two bins are two
+    bin spacings, not a value of the first bins). Kills (measures, line_visibility)
+    ``2 * (freq[1] - freq[0])`` -> ``2 * (freq[1] + freq[0])`` (which leaves no background:
+    snr infinite)."""
+    f = np.arange(50.0, 251.0)
+    a = np.where(np.abs(f - 150.0) <= 30.0, 1e-3 * np.abs(f - 150.0), 1.0)
+    a[f == 150.0] = 0.9
+    v = V.line_visibility(f, a, 150.0, 50.0, 250.0)
+    # distances 4 .. 25 on both sides: median (14 + 15) / 2 = 14.5 (x 1e-3)
+    assert v["snr"] == pytest.approx(0.9 / 0.0145, rel=1e-12)
