@@ -132,3 +132,16 @@ def test_background_on_a_grid_that_does_not_start_at_zero() -> None:
     v = V.line_visibility(f, a, 150.0, 50.0, 250.0)
     # distances 4 .. 25 on both sides: median (14 + 15) / 2 = 14.5 (x 1e-3)
     assert v["snr"] == pytest.approx(0.9 / 0.0145, rel=1e-12)
+
+
+def test_a_spectrum_of_zeros_shows_no_line(tmp_path: Path) -> None:
+    """A signal that does not move (a spectrum of zeros: no largest line, no background)
+    shows no line: ``rel`` is 0 (no 0/0), so ``peak_present`` disagrees even though the
+    zero background makes the ratio to it infinite. Kills (measures, line_visibility)
+    ``ref > 0`` -> ``ref >= 0`` (0/0) and ``else 0.0`` -> ``else 1.0`` (visible)."""
+    d = Mem(tmp_path, spectra={"e": spectrum_ds({}, background=0.0)})
+    chk = {"kind": "peak_present", "experiment": "e", "signal": "x1", "freq": "f3"}
+    e = ev(d, chk)
+    assert (e["amp"], e["ref"], e["rel"], e["snr"]) == (0.0, 0.0, 0.0, float("inf"))
+    assert verdict(d, chk) == V.DISAGREE
+    assert verdict(d, {**chk, "kind": "peak_absent"}) == V.AGREE
