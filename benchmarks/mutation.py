@@ -47,6 +47,7 @@ import argparse
 import ast
 import json
 import os
+import shlex
 import shutil
 import subprocess
 import sys
@@ -173,6 +174,12 @@ def text_only_lines(path: Path) -> set[int]:
     return inside - outside
 
 
+#: the runner of a mutant's tests: pytest, any failure as exit code 1. mutmut 2.5.1 counts
+#: only exit code 1 as killed (``tests_pass``: ``returncode != 1``), so a mutant that breaks
+#: the import (``{**v, ...}`` -> ``{*v, ...}``, a SyntaxError: pytest exits 2) "survived"
+_PYTEST = "import sys, pytest; sys.exit(1 if pytest.main(sys.argv[1:]) else 0)"
+
+
 #: ``--types core``: the mutations that invert or loosen logic (comparisons and arithmetic
 #: operators, True/False/and/or/is/in keywords, numbers, and/or tests)
 CORE_TYPES = "operator,keyword,number,and_test,or_test"
@@ -214,7 +221,8 @@ def worker(module: str, jit: bool, all_types: bool, types: str | None = None,
         os.environ["NUMBA_DISABLE_JIT"] = "1"
     skip = None if all_types or types else SKIP_TYPES.get(module)
     enable = CORE_TYPES if types == "core" else types
-    runner = f"{sys.executable} -m pytest -x -q -p no:cacheprovider {' '.join(tests)}"
+    runner = f"{sys.executable} -c {shlex.quote(_PYTEST)} -x -q -p no:cacheprovider " \
+        f"{' '.join(tests)}"
     return mm.do_run(None, str(path), skip, enable, runner, "tests/", 2.0, 5.0, False, False, "",
                      None, None, "scope" if limited else None, "", True, True, True,
                      False)
@@ -314,7 +322,9 @@ def summary() -> None:
         r = json.loads(f.read_text())
         c = r["counts"]
         tested = c["killed"] + c["survived"] + c["timeout"] + c["suspicious"]
-        score = (c["killed"] + c["timeout"]) / tested if tested else float("nan")
+        # suspicious: killed, but slower than mutmut's time limit (a loaded machine)
+        score = (c["killed"] + c["timeout"] + c["suspicious"]) / tested if tested else \
+            float("nan")
         print(f"{r['module']:<12} {r['total']:>5} {c['untested']:>8} {c['killed']:>6} "
               f"{c['survived']:>8} {c['timeout']:>7} {c['suspicious']:>10} {score:>6.1%} "
               f"{r['wall_s']:>8}  {' '.join(r.get('options', []))}")

@@ -10,6 +10,7 @@ order 1e-6, as real displacements are, where a threshold could be 1 instead of 0
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -145,3 +146,36 @@ def test_a_spectrum_of_zeros_shows_no_line(tmp_path: Path) -> None:
     assert (e["amp"], e["ref"], e["rel"], e["snr"]) == (0.0, 0.0, 0.0, float("inf"))
     assert verdict(d, chk) == V.DISAGREE
     assert verdict(d, {**chk, "kind": "peak_absent"}) == V.AGREE
+
+
+def test_three_points_make_a_trend() -> None:
+    """Three points are the fewest with a rank correlation (two give nan: a trend needs
+    three), so a three-point rising sweep agrees. Kills (measures, spearman)
+    ``len(x) < 3`` -> ``<= 3`` and ``< 4``."""
+    x = np.array([200.0, 300.0, 400.0])
+    assert V.spearman(x, np.array([1.0, 2.0, 3.0])) == pytest.approx(1.0)
+    assert V.spearman(x, np.array([1.0, 3.0, 2.0])) == pytest.approx(0.5)  # 1 - 6*2/24
+    assert np.isnan(V.spearman(x[:2], np.array([1.0, 2.0])))
+
+
+def test_three_point_rising_trend_agrees(tmp_path: Path) -> None:
+    w = waterfall_ds("n1", X[:3], np.array([1.0, 2.0, 3.0]), F3[:3])
+    d = Mem(tmp_path, waterfalls={"s": w})
+    chk = {"kind": "trend", "sweep": "s", "signal": "x1", "freq": "f3", "shape": "rising"}
+    assert verdict(d, chk) == V.AGREE
+    assert verdict(d, {**chk, "shape": "falling"}) == V.DISAGREE
+
+
+def test_log_misfit_below_one_at_zero_and_of_the_wrong_sign() -> None:
+    """ln(ours/paper)^2 for a ratio below 1 too (half the paper's level costs as much as
+    twice it); a level of exactly zero is infinitely far off; a wrong sign adds ln(100)^2
+    to the squared log of the magnitude ratio. Kills (torque_fit, log_misfit)
+    ``ratio > 0`` -> ``> 1`` (both places: nan, or the wrong-sign branch, below 1),
+    ``ratio > 0`` -> ``>= 0`` in the branch choice (nan at zero instead of inf) and
+    ``** 2`` -> ``** 3`` in the wrong-sign branch."""
+    with np.errstate(divide="ignore"):
+        m = V.log_misfit(np.array([0.5, 2.0, 0.0, -2.0, -0.5]), np.ones(5))
+    ln2, ln100 = math.log(2.0), math.log(100.0)
+    np.testing.assert_allclose(m[[0, 1]], [ln2**2, ln2**2], rtol=1e-12)
+    assert m[2] == math.inf
+    np.testing.assert_allclose(m[[3, 4]], [ln2**2 + ln100**2] * 2, rtol=1e-12)
