@@ -179,3 +179,16 @@ def test_log_misfit_below_one_at_zero_and_of_the_wrong_sign() -> None:
     np.testing.assert_allclose(m[[0, 1]], [ln2**2, ln2**2], rtol=1e-12)
     assert m[2] == math.inf
     np.testing.assert_allclose(m[[3, 4]], [ln2**2 + ln100**2] * 2, rtol=1e-12)
+
+
+def test_derived_frequency_text_gives_the_deviation_in_percent(tmp_path: Path) -> None:
+    """The report's number is the deviation from the paper in percent: 5 Hz against 4 Hz is
+    +25.00 %. Kills (claim_checks, check_derived_frequency) ``100 * dev`` -> ``101 * dev``
+    (on a line that also holds the verdict, so it is mutated)."""
+    fr = {"f1": 10.0, "f2": 40.0, "f3": 5.0, "f4": 400.0, "fm": 1000.0}
+    run = run_ds({"x1": np.zeros(4)}).assign_attrs({f"{k}_Hz": v for k, v in fr.items()})
+    d = Mem(tmp_path, runs={"e": run})
+    chk = {"kind": "derived_frequency", "experiment": "e", "expr": "f3", "rel_tol": 0.3}
+    ours, v, e = V.run_check(d, chk, ST, 4.0)
+    assert v == V.AGREE and e["deviation"] == 0.25
+    assert ours == "5 Hz (+25.00 %)"
