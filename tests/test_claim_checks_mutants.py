@@ -15,9 +15,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import xarray as xr
 from test_validation_checks import (
     ST,
     Mem,
+    _claim,
     _dom,
     ev,
     run_ds,
@@ -192,3 +194,33 @@ def test_derived_frequency_text_gives_the_deviation_in_percent(tmp_path: Path) -
     ours, v, e = V.run_check(d, chk, ST, 4.0)
     assert v == V.AGREE and e["deviation"] == 0.25
     assert ours == "5 Hz (+25.00 %)"
+
+
+def test_trend_natural_frequency_keeps_a_soft_mode(tmp_path: Path) -> None:
+    """``modes_from`` drops only the rigid-body modes: with modes 0, 0.9 and 300 Hz the
+    nearest to the 120 Hz line is the soft 0.9 Hz mode. Kills (claim_checks, check_trend)
+    ``nat > 1e-3`` -> ``nat > 1.001``."""
+    w = waterfall_ds("n1", X, np.array([1.0, 2.0, 3.0, 4.0, 5.0]), F3)
+    d = Mem(tmp_path, runs={"m": run_ds({"x1": np.zeros(3)}, natural=(0.0, 0.9, 300.0))},
+            waterfalls={"s": w})  # fmt: skip
+    chk = {"kind": "trend", "sweep": "s", "signal": "x1", "freq": "f3", "shape": "rising",
+           "modes_from": "m"}  # fmt: skip
+    assert ev(d, chk)["nat_near_argmax"] == 0.9
+
+
+def test_torque_fit_tolerance_is_inclusive(tmp_path: Path) -> None:
+    """The fitted Td agrees when its deviation from the default equals ``rel_tol`` exactly
+    (the tolerance set to the computed deviation), and not a hair below it. Kills
+    (claim_checks, check_torque_fit) ``<= tol`` -> ``< tol``."""
+    td = np.array([400.0, 600.0, 800.0, 1000.0, 1200.0])
+    w = xr.Dataset({"y1_mean": ("Td", -1e-7 * td), "theta1_mean": ("Td", 2.5e-10 * td)},
+                   coords={"Td": td}, attrs={"sweep_axis": "Td"})  # fmt: skip
+    claims = [_claim("a", "y1", -1e-7 * 730), _claim("b", "theta1", 2.5e-10 * 730)]
+    d = Mem(tmp_path, runs={"base": run_ds({"y1": np.zeros(3)}, td=800.0)},
+            waterfalls={"torque": w})  # fmt: skip
+    chk = {"kind": "torque_fit", "sweep": "torque", "experiment": "base", "claims": ["a", "b"]}
+    best = V.run_check(d, chk, ST, None, claims)[2]["best_td"]
+    dev = abs(best / 800.0 - 1)
+    assert dev == pytest.approx(0.0875, abs=1e-3)
+    assert verdict(d, {**chk, "rel_tol": dev}, claims=claims) == V.AGREE
+    assert verdict(d, {**chk, "rel_tol": np.nextafter(dev, 0.0)}, claims=claims) == V.DISAGREE
