@@ -224,3 +224,14 @@ def test_torque_fit_tolerance_is_inclusive(tmp_path: Path) -> None:
     assert dev == pytest.approx(0.0875, abs=1e-3)
     assert verdict(d, {**chk, "rel_tol": dev}, claims=claims) == V.AGREE
     assert verdict(d, {**chk, "rel_tol": np.nextafter(dev, 0.0)}, claims=claims) == V.DISAGREE
+
+
+def test_zero_has_no_order_of_magnitude_even_for_any_factor(tmp_path: Path) -> None:
+    """A measure of exactly zero is of no magnitude, even with an unbounded ``factor``
+    (1/factor = 0 would admit it). Kills (claim_checks, check_order_of_magnitude)
+    ``r > 0`` -> ``r >= 0``."""
+    d = Mem(tmp_path, runs={"e": run_ds({"z": np.zeros(4), "y": np.full(4, 2.0)})})
+    chk = {"kind": "order_of_magnitude", "experiment": "e", "signal": "z", "stat": "mean",
+           "factor": math.inf}  # fmt: skip
+    assert verdict(d, chk, paper=0.5) == V.DISAGREE
+    assert verdict(d, {**chk, "signal": "y"}, paper=1e-9) == V.AGREE
