@@ -19,7 +19,7 @@ rule warm_numba:
         version=VERSION,
     # the RK4 loop in a second process while this one compiles the rest (D18); first of all
     threads: 2
-    priority: 2000
+    priority: 10000
     script:
         "../scripts/warm_numba.py"
 
