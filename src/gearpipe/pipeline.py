@@ -76,8 +76,11 @@ def warm_numba(flag: PathLike, processes: int = 2) -> float:
         p = simulate._static_start(cfg)[0]  # compiles kernel.rhs
         K.forces(np.zeros(1), np.zeros((1, K.NSTATE)), p)
         if child.wait() != 0:
-            log.warning("the RK4 loop's compile in a second process failed: compiled here")
+            log.warning("the RK4 loop's compile in a second process failed")
     simulate.run(cfg)
+    if processes > 1 and sum(K.rk4_steps.stats.cache_misses.values()):
+        log.warning("the RK4 loop was compiled here: the second process's argument types "
+                    "were not a run's")
     elapsed = time.perf_counter() - t0
     cache = numba.config.CACHE_DIR or "numba's default (the source's __pycache__, if writable)"
     write_text(flag, f"numba {numba.__version__}\ncache_dir {cache}\nwarm-up {elapsed:.2f} s\n")
