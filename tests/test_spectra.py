@@ -199,3 +199,15 @@ def test_waterfall_refuses_mismatched_grids_and_duplicates() -> None:
         spectra.waterfall([a, a], "n1")
     with pytest.raises(ValueError, match="sweep axis"):
         spectra.waterfall([a], "speed")
+
+
+def test_the_shared_window_cannot_be_changed_by_a_caller() -> None:
+    """The window is computed once per (name, length) and shared by every spectrum of that
+    length: it is read-only, so a caller that wrote into it could not corrupt the spectra
+    computed after it."""
+    from gearpipe.spectra import window
+
+    w = window("hann", 16)
+    assert window("hann", 16) is w
+    with pytest.raises(ValueError, match="read-only"):
+        w[0] = 1.0
