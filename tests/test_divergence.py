@@ -50,6 +50,21 @@ def test_rigid_rotation_is_not_divergence(base_p: np.ndarray, q_eq: np.ndarray) 
     assert K.deviation_exceeded(q, g.q_ref, g.u, g.w, g.inv_limit) and g.exceeded(q)
 
 
+def test_a_deviation_exactly_at_the_limit_passes_in_both_checks() -> None:
+    """The limit itself is allowed (|d| <= limit), in the compiled check and in its Python
+    twin: a power of two, so that |d| / limit is exactly 1 in floating point."""
+    limit = 2.0**-10
+    g = Guard.absolute(limit)
+    for j in range(K.NDOF):
+        for sign in (1.0, -1.0):
+            q = np.zeros(K.NSTATE)
+            q[j] = sign * limit
+            assert not g.exceeded(q)
+            assert not K.deviation_exceeded(q, g.q_ref, g.u, g.w, g.inv_limit)
+            q[j] = sign * np.nextafter(limit, 1.0)
+            assert g.exceeded(q) and K.deviation_exceeded(q, g.q_ref, g.u, g.w, g.inv_limit)
+
+
 # with NUMBA_DISABLE_JIT=1 (kernel mutation runs) math.cos(inf) raises where compiled code
 # returns nan: the test is about the compiled guard
 @pytest.mark.skipif(numba.config.DISABLE_JIT, reason="needs compiled math (nan, not ValueError)")
