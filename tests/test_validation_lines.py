@@ -125,3 +125,37 @@ def test_named_harmonics_stop_at_the_sixth() -> None:
     assert L.name_of(6 * BASE["f3"], BASE, freq) == "6f3"
     assert min(abs(v - 7 * BASE["f3"]) for v in named.values()) > 0.05 * 7 * BASE["f3"]
     assert L.name_of(7 * BASE["f3"], BASE, freq) is None
+
+
+def test_mesh_sidebands_are_named_up_to_the_second_mesh_harmonic() -> None:
+    """The report names k fm and k fm -+ f1, f2 for k = 1, 2 and no higher sideband:
+    "2fm-f1" is named, "3fm-f1" is not (3 fm itself is, as a harmonic)."""
+    named = L.named_lines(BASE)
+    for k in ("", "2"):
+        for s in ("-f1", "+f1", "-f2", "+f2"):
+            assert f"{k}fm{s}" in named
+    assert "3fm" in named and not any(n.startswith("3fm") and n != "3fm" for n in named)
+
+
+def test_unary_signs_in_frequency_expressions() -> None:
+    """A leading sign is an allowed operator: "-f1 + fm" is fm - f1, "+f2" is f2."""
+    assert L.frequency("-f1 + fm", BASE) == pytest.approx(BASE["fm"] - BASE["f1"], rel=1e-15)
+    assert L.frequency("+f2", BASE) == BASE["f2"]
+    with pytest.raises(ValueError, match="not allowed"):
+        L.frequency("~f2", BASE)
+
+
+def test_a_peak_exactly_at_the_line_tolerance_is_named() -> None:
+    """The tolerance itself belongs to the line (<=): on a 1 Hz grid f1's half-width is
+    1.5 Hz (1.5 bins), so a peak exactly 1.5 Hz above f1 is "f1" and one just beyond is
+    not (no other named line is near)."""
+    freq = np.arange(0.0, 4000.0, 1.0)
+    named = L.named_lines(BASE)
+    tol = L.line_tolerance(freq, BASE["f1"])
+    assert tol == 1.5
+    at = BASE["f1"] + tol
+    assert abs(at - BASE["f1"]) == tol  # exact in floating point for these values
+    others = [v for k, v in named.items() if k != "f1"]
+    assert min(abs(v - at) for v in others) > 2 * L.line_tolerance(freq, at)
+    assert L.name_of(at, BASE, freq) == "f1"
+    assert L.name_of(np.nextafter(at, np.inf), BASE, freq) is None
