@@ -120,7 +120,17 @@ MODULES: dict[str, tuple[list[str], list[str] | None]] = {
                 "tests/test_driver.py"], None),
     # kernel mutants run with the JIT off (--jit auto): only tests that stay fast in Python
     "kernel": (["tests/test_rk4_steps.py", "tests/test_kernel.py", "tests/test_bearing.py",
-                "tests/test_oracles.py", "tests/test_lagrangian.py"], None),
+                "tests/test_oracles.py", "tests/test_lagrangian.py",
+                # the run-up's reference time and inertial terms, the divergence check: the
+                # kernel's own code, tested at single states (a 24-mutant sample, seed 3, left
+                # 5 survivors that only these tests kill)
+                "tests/test_runup.py::test_inertial_terms_of_an_accelerating_reference_sympy",
+                "tests/test_runup.py::"
+                "test_ramp_rhs_is_the_constant_speed_rhs_at_the_instantaneous_speed",
+                "tests/test_runup.py::test_reference_time_is_the_integral_of_the_speed",
+                "tests/test_divergence.py::test_rigid_rotation_is_not_divergence",
+                "tests/test_divergence.py::"
+                "test_a_deviation_exactly_at_the_limit_passes_in_both_checks"], None),
     "equilibrium": (["tests/test_static_scale.py", "tests/test_equilibrium.py",
                      "tests/test_oracles.py", "tests/test_divergence.py", "tests/test_driver.py",
                      "tests/test_mesh.py"], None),
