@@ -15,15 +15,14 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-import xarray as xr
 from test_validation_checks import (
     ST,
     Mem,
-    _claim,
     _dom,
     ev,
     run_ds,
     spectrum_ds,
+    torque_case,
     verdict,
     waterfall_ds,
 )
@@ -212,13 +211,7 @@ def test_torque_fit_tolerance_is_inclusive(tmp_path: Path) -> None:
     """The fitted Td agrees when its deviation from the default equals ``rel_tol`` exactly
     (the tolerance set to the computed deviation), and not a hair below it. Kills
     (claim_checks, check_torque_fit) ``<= tol`` -> ``< tol``."""
-    td = np.array([400.0, 600.0, 800.0, 1000.0, 1200.0])
-    w = xr.Dataset({"y1_mean": ("Td", -1e-7 * td), "theta1_mean": ("Td", 2.5e-10 * td)},
-                   coords={"Td": td}, attrs={"sweep_axis": "Td"})  # fmt: skip
-    claims = [_claim("a", "y1", -1e-7 * 730), _claim("b", "theta1", 2.5e-10 * 730)]
-    d = Mem(tmp_path, runs={"base": run_ds({"y1": np.zeros(3)}, td=800.0)},
-            waterfalls={"torque": w})  # fmt: skip
-    chk = {"kind": "torque_fit", "sweep": "torque", "experiment": "base", "claims": ["a", "b"]}
+    d, chk, claims = torque_case(tmp_path)
     best = V.run_check(d, chk, ST, None, claims)[2]["best_td"]
     dev = abs(best / 800.0 - 1)
     assert dev == pytest.approx(0.0875, abs=1e-3)

@@ -592,7 +592,9 @@ def _claim(cid: str, signal: str, value: float) -> V.Claim:
                    check={"kind": "order_of_magnitude", "signal": signal})  # fmt: skip
 
 
-def test_torque_fit_against_the_default_torque(tmp_path: Path) -> None:
+def torque_case(tmp_path: Path) -> tuple[Mem, dict, list[V.Claim]]:
+    """A torque sweep whose levels are linear in Td, two claims read at Td = 730 N m, and
+    a base run at the default Td = 800 N m: (data, check, claims) of a torque_fit."""
     td = np.array([400.0, 600.0, 800.0, 1000.0, 1200.0])
     w = xr.Dataset({"y1_mean": ("Td", -1e-7 * td), "theta1_mean": ("Td", 2.5e-10 * td)},
                    coords={"Td": td}, attrs={"sweep_axis": "Td"})  # fmt: skip
@@ -600,6 +602,11 @@ def test_torque_fit_against_the_default_torque(tmp_path: Path) -> None:
     d = Mem(tmp_path, runs={"base": run_ds({"y1": np.zeros(3)}, td=800.0)},
             waterfalls={"torque": w})  # fmt: skip
     chk = {"kind": "torque_fit", "sweep": "torque", "experiment": "base", "claims": ["a", "b"]}
+    return d, chk, claims
+
+
+def test_torque_fit_against_the_default_torque(tmp_path: Path) -> None:
+    d, chk, claims = torque_case(tmp_path)
     e = V.run_check(d, chk, ST, None, claims)[2]
     assert e["best_td"] == pytest.approx(730.0, abs=0.5) and e["default_td"] == 800.0
     assert e["rms_log"] == pytest.approx(0.0, abs=1e-3)
