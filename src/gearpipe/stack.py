@@ -67,15 +67,14 @@ def _read(path: PathLike) -> _File:
 
     ds = ncread.load(path)
     if isinstance(ds, xr.Dataset):
-        return _File({str(k): (tuple(map(str, v.dims)), v.values, dict(v.attrs))
-                      for k, v in ds.variables.items()},
-                     [str(c) for c in ds.coords], dict(ds.attrs))  # fmt: skip
+        return _of_dataset(ds)
     return _File({k: (v.dims, v.values, dict(v.attrs)) for k, v in ds.items()},
                  ds.coords, dict(ds.attrs))
 
 
 def _of_dataset(ds: xr.Dataset) -> _File:
-    """One spectrum held in memory, as :func:`_read` gives it from its file."""
+    """One spectrum held as an xarray Dataset (in memory, or opened by xarray), as
+    :func:`_read` gives it from its file."""
     return _File({str(k): (tuple(map(str, v.dims)), v.values, dict(v.attrs))
                   for k, v in ds.variables.items()},
                  [str(c) for c in ds.coords], dict(ds.attrs))  # fmt: skip
