@@ -221,7 +221,12 @@ def mesh_force(
     return k * delta + cm * ddelta, 1.0
 
 
-@njit(cache=True, inline="always")
+# _mesh and _bearing are compiled functions of their own, not inlined by numba: inline=
+# "always" copies a callee's numba IR into each call site and types it again, and the four
+# RK4 stages times these five calls made the cold compile of rk4_steps 11.5 s (now 6.0 s).
+# LLVM inlines _mesh and calls _bearing, one version per literal coordinate index; RK4 runs
+# as fast or faster (bench_kernel.py: 0.85-0.93 of the inlined kernel's time; D18).
+@njit(cache=True)
 def _mesh(
     q: np.ndarray, v: np.ndarray, phi1: float, c1: float, s1: float, c2: float, s2: float,
     wr1: float, wr2: float, dtau: float, se: float, ce: float, p: np.ndarray,
@@ -347,7 +352,7 @@ def rhs_clocked(
     _bearing(q, v, acc, I_XB4, b2 * fsx2, b2 * fsy2, cc2, sc2, p, P_MB2, g)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)  # not inlined by numba: see _mesh
 def _bearing(
     q: np.ndarray, v: np.ndarray, acc: np.ndarray, ix: int, shaft_x: float, shaft_y: float,
     c0: float, s0: float, p: np.ndarray, base: int, g: float,
