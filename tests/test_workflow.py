@@ -111,7 +111,7 @@ def test_tiny_pipeline_end_to_end(tiny: Path) -> None:
     assert (res / "tables" / "table1.md").read_text().count("|") > 50
     assert (res / "tables" / "table1.csv").read_text().startswith("parameter,")
     assert (res / "report.md").stat().st_size > 0 and (res / "report.html").stat().st_size > 0
-    # the warm-up's second process compiled the RK4 loop with a run's argument types (D18)
+    # the warm-up compiled the kernel and said so, with no warning
     warm = (res / "logs" / "warm_numba.log").read_text()
     assert "kernel ready" in warm and "WARNING" not in warm, warm
     ncs = sorted(res.glob("runs/*/*.nc")) + sorted(res.glob("spectra/*/*.nc"))

@@ -28,59 +28,20 @@ def start_log(path: PathLike) -> None:
                         format="%(asctime)s %(levelname)s %(name)s: %(message)s")
 
 
-def _compile_rk4(model: Mapping[str, Any], solver: Mapping[str, Any]) -> None:
-    """Compile (or load) the RK4 loop ``kernel.rk4_steps`` with a run's argument types: two
-    steps from the zero state under an absolute guard (no static equilibrium, whose
-    ``kernel.rhs`` the other process of :func:`warm_numba` compiles meanwhile)."""
-    import numpy as np
-
-    from . import kernel as K
-    from .integrate import Grid, Guard, rk4
-    from .params import pack
-
-    grid = Grid.from_solver(solver["dt"], 2 * solver["dt"], 0.0, 1)
-    rk4(np.zeros(K.NSTATE), pack(model), grid, Guard.absolute(1.0e9), progress=False)
-
-
-def warm_numba(flag: PathLike, processes: int = 2) -> float:
+def warm_numba(flag: PathLike) -> float:
     """Compile (or load from the cache) every kernel function with a short base-case run;
     write ``flag`` with the compile time and numba's cache directory. Returns seconds.
 
-    With ``processes`` 2 the RK4 loop (two thirds of a cold compile) is compiled in a second
-    process while this one compiles the right-hand side and the forces through the short
-    run; each function has its own cache files, so the two never write the same one. The
-    short run then loads the loop from the cache (or, if its argument types differed,
-    compiles it here, after the other process has finished)."""
+    One process: 6-7 s from an empty cache (D18), while Snakemake runs the jobs that need
+    no kernel (the schematics, Table 1) beside it."""
     import numba
-    import numpy as np
 
     from . import simulate
     from .config import job_config, load
 
     t0 = time.perf_counter()
-    cfg = job_config(load(["solver.t_end=0.002", "solver.t_keep=0.001", "solver.progress=false"]))
-    if processes > 1:
-        import subprocess
-
-        from . import kernel as K
-        from .config import to_yaml
-
-        # a fresh interpreter (not multiprocessing, which would re-run Snakemake's script)
-        child = subprocess.Popen(
-            [sys.executable, "-c", "import sys, yaml; from gearpipe.pipeline import "
-             "_compile_rk4; c = yaml.safe_load(sys.stdin); _compile_rk4(c['model'], "
-             "c['solver'])"], stdin=subprocess.PIPE, text=True)  # fmt: skip
-        assert child.stdin is not None
-        child.stdin.write(to_yaml({"model": cfg["model"], "solver": cfg["solver"]}))
-        child.stdin.close()
-        p = simulate._static_start(cfg)[0]  # compiles kernel.rhs
-        K.forces(np.zeros(1), np.zeros((1, K.NSTATE)), p)
-        if child.wait() != 0:
-            log.warning("the RK4 loop's compile in a second process failed")
-    simulate.run(cfg)
-    if processes > 1 and sum(K.rk4_steps.stats.cache_misses.values()):
-        log.warning("the RK4 loop was compiled here: the second process's argument types "
-                    "were not a run's")
+    simulate.run(job_config(load(["solver.t_end=0.002", "solver.t_keep=0.001",
+                                  "solver.progress=false"])))  # fmt: skip
     elapsed = time.perf_counter() - t0
     cache = numba.config.CACHE_DIR or "numba's default (the source's __pycache__, if writable)"
     write_text(flag, f"numba {numba.__version__}\ncache_dir {cache}\nwarm-up {elapsed:.2f} s\n")

@@ -17,8 +17,7 @@ rule warm_numba:
         "results/logs/warm_numba.log",
     params:
         version=VERSION,
-    # the RK4 loop in a second process while this one compiles the rest (D18); first of all
-    threads: 2
+    # first of all, beside the jobs that need no kernel (D18)
     priority: 10000
     script:
         "../scripts/warm_numba.py"

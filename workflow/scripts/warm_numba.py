@@ -2,4 +2,4 @@
 from gearpipe import pipeline
 
 pipeline.start_log(snakemake.log[0])  # noqa: F821 - injected by Snakemake
-pipeline.warm_numba(snakemake.output[0], processes=snakemake.threads)  # noqa: F821
+pipeline.warm_numba(snakemake.output[0])  # noqa: F821
