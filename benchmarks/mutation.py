@@ -5,6 +5,7 @@
     python benchmarks/mutation.py kernel --jit off     # kernel tests in pure Python
     python benchmarks/mutation.py --summary            # print the recorded scores only
     python benchmarks/mutation.py --list               # modules, scopes and test commands
+    python benchmarks/mutation.py linear --tests tests/test_linear.py   # a quick first pass
 
 Each module is mutated with only the tests relevant to it (``MODULES``; the runner stops at
 the first failure, ``-x``) in a scratch copy of the source tree (``src``, ``tests``,
@@ -196,10 +197,11 @@ CORE_TYPES = "operator,keyword,number,and_test,or_test"
 
 
 def worker(module: str, jit: bool, all_types: bool, types: str | None = None,
-           sample: int | None = None, seed: int = 0) -> int:
+           sample: int | None = None, seed: int = 0, only: list[str] | None = None) -> int:
     """Run inside the child process, in the scratch copy: ``mutmut run`` on one module
     (``types``: the mutation types to apply; ``sample``: that many mutants drawn at random
-    with ``seed``, for a quick estimate of the score)."""
+    with ``seed``, for a quick estimate of the score; ``only``: these tests instead of the
+    module's, for a quick first pass whose survivors are then tried on the whole list)."""
     import random
 
     import mutmut.__main__ as mm
@@ -218,6 +220,7 @@ def worker(module: str, jit: bool, all_types: bool, types: str | None = None,
         mm.parse_run_argument = sampled
 
     tests, scope = MODULES[module]
+    tests = only or tests
     path = SRC / f"{module}.py"
     limited = scope is not None or module in TEXT_LINES_OUT
     if limited:
@@ -318,7 +321,9 @@ def run_module(module: str, jit: bool, all_types: bool, extra: list[str] | None 
             b["source"] = b["source"].strip()
         shutil.copy2(cache, OUT / f"{module}.cache")
     res.update({"module": module, "jit": jit, "wall_s": round(wall, 1), "exit": rc,
-                "tests": MODULES[module][0], "scope": MODULES[module][1],
+                "tests": next((x.split("=", 1)[1].split(",") for x in extra or []
+                               if x.startswith("--tests=")), MODULES[module][0]),
+                "scope": MODULES[module][1],
                 "skipped_types": None if all_types else SKIP_TYPES.get(module),
                 "options": extra or []})
     (OUT / f"{module}.json").write_text(json.dumps(res, indent=1))
@@ -349,12 +354,15 @@ def main() -> None:
     ap.add_argument("--types", help=f"mutation types to apply, or 'core' ({CORE_TYPES})")
     ap.add_argument("--sample", type=int, help="run only this many mutants (random)")
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--tests", help="comma-separated tests to run instead of the module's "
+                    "(a quick first pass: try its survivors on the module's whole list)")
     ap.add_argument("--summary", action="store_true")
     ap.add_argument("--list", action="store_true")
     ap.add_argument("--worker", help=argparse.SUPPRESS)
     a = ap.parse_args()
     if a.worker:
-        rc = worker(a.worker, a.jit != "off", a.all_types, a.types, a.sample, a.seed)
+        rc = worker(a.worker, a.jit != "off", a.all_types, a.types, a.sample, a.seed,
+                    a.tests.split(",") if a.tests else None)
         sys.stdout.flush()
         os._exit(rc)  # mutmut's queues can keep the process alive after an error
     if a.list:
@@ -371,7 +379,8 @@ def main() -> None:
                 raise SystemExit(f"unknown module {m!r}: one of {', '.join(MODULES)}")
 
         extra = ([f"--types={a.types}"] if a.types else []) + (
-            [f"--sample={a.sample}", f"--seed={a.seed}"] if a.sample else [])
+            [f"--sample={a.sample}", f"--seed={a.seed}"] if a.sample else []) + (
+            [f"--tests={a.tests}"] if a.tests else [])
 
         def one(m: str) -> None:
             jit = a.jit == "on" or (a.jit == "auto" and m not in JIT_OFF)
