@@ -127,6 +127,30 @@ def test_three_balls_carry_the_load(base_model: dict[str, Any]) -> None:
     assert all(math.isfinite(v) for v in q)
 
 
+def test_the_ball_count_stops_at_the_kernels_table(base_model: dict[str, Any]) -> None:
+    """Nb = kernel.NB_MAX = 48 is allowed and 49 is not, on races where 153 balls would fit
+    (R = 0.25 m, r = 0.24 m): the table of pitch angles, not the geometry, is the limit."""
+    from gearpipe.kernel import NB_MAX
+
+    assert NB_MAX == 48
+    thin = _set(_set(base_model, "bearing1.r", 0.24), "bearing1.gamma0", 1e-6)
+    checks.check_model(_set(thin, "bearing1.Nb", 48))
+    with pytest.raises(ConfigError, match=r"model.bearing1.Nb=49: must be at most 48 "):
+        checks.check_model(_set(thin, "bearing1.Nb", 49))
+
+
+def test_optional_and_plain_schema_types() -> None:
+    """``_base`` reads ``X | None`` and ``typing.Optional[X]`` as (X, optional) and leaves
+    any other type, a union without None or a generic, whole and not optional."""
+    import typing
+
+    assert checks._base(float | None) == (float, True)
+    assert checks._base(typing.Optional[float]) == (float, True)  # noqa: UP045
+    assert checks._base(int | str) == (int | str, False)
+    assert checks._base(list[str]) == (list[str], False)
+    assert checks._base(float) == (float, False)
+
+
 def test_type_names_for_messages() -> None:
     assert checks.type_name(checks.field_type("model.gear1.m")) == "a float"
     assert checks.type_name(checks.field_type("model.Tl")) == "a float or null"
