@@ -131,7 +131,9 @@ MODULES: dict[str, tuple[list[str], list[str] | None]] = {
                 "tests/test_runup.py::test_reference_time_is_the_integral_of_the_speed",
                 "tests/test_divergence.py::test_rigid_rotation_is_not_divergence",
                 "tests/test_divergence.py::"
-                "test_a_deviation_exactly_at_the_limit_passes_in_both_checks"], None),
+                "test_a_deviation_exactly_at_the_limit_passes_in_both_checks",
+                # NB_MAX is the 48 of the ball-count check (which does not import numba)
+                "tests/test_checks.py::test_the_ball_count_stops_at_the_kernels_table"], None),
     "equilibrium": (["tests/test_static_scale.py", "tests/test_equilibrium.py",
                      "tests/test_oracles.py", "tests/test_divergence.py", "tests/test_driver.py",
                      "tests/test_mesh.py"], None),

@@ -64,6 +64,40 @@ def test_every_kth_state_is_stored_in_consecutive_rows(base_p: np.ndarray) -> No
     assert np.all(np.isnan(out[3]))  # 9 steps, every 3rd: three rows, no more
 
 
+def test_the_loop_is_classical_rk4_on_the_loaded_model(base_p: np.ndarray,
+                                                      q_eq: np.ndarray) -> None:
+    """On the base model (gravity, torque, transmission error, eccentricity, ball contacts),
+    eight steps from t = i0 dt = 0.02 s, each state stored, equal the classical RK4 written
+    out here with ``kernel.rhs``: k1 at t, k2 and k3 at t + dt/2, k4 at t + dt (rounding
+    only: the loop reuses the time terms, in the same arithmetic)."""
+    dt, i0, n = 2e-5, 1000, 8
+    s0 = np.concatenate([q_eq, np.zeros(K.NDOF)])
+    s0[K.NDOF + K.I_Y1] = 1e-4  # a velocity, so that the contacts change during the steps
+
+    def f(t: float, s: np.ndarray) -> np.ndarray:
+        out = np.empty(K.NSTATE)
+        K.rhs(t, s, base_p, out)
+        return out
+
+    expected = []
+    s = s0.copy()
+    for i in range(n):
+        t = (i0 + i) * dt
+        k1 = f(t, s)
+        k2 = f(t + dt / 2, s + dt / 2 * k1)
+        k3 = f(t + dt / 2, s + dt / 2 * k2)
+        k4 = f((i0 + i + 1) * dt, s + dt * k3)
+        s = s + dt / 6 * (k1 + 2 * (k2 + k3) + k4)
+        expected.append(s)
+    got = s0.copy()
+    out = np.full((n, K.NSTATE), np.nan)
+    assert K.rk4_steps(got, i0, n, dt, base_p, *no_limit(), 1, out) == -1
+    scale = np.abs(np.array(expected)).max(axis=0) + 1e-300
+    np.testing.assert_allclose(out / scale, np.array(expected) / scale, rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(got, out[-1])
+    assert np.abs(out[-1] - s0).max() > 0  # the steps moved the state
+
+
 def test_the_first_failing_step_is_returned(base_p: np.ndarray) -> None:
     """theta2 = V rb1 t (the fastest coordinate, rb1 > rb2) crosses the limit between
     steps 6 and 7 (counted from i0 = 4)."""

@@ -94,7 +94,9 @@ def test_reference_time_is_the_integral_of_the_speed() -> None:
         jump = K.reference_time(edge + 1e-12, p)[0] - K.reference_time(edge - 1e-12, p)[0]
         assert abs(jump) < 1e-10
     assert K.reference_time(0.1, p)[1] == 1.0
-    assert K.reference_time(9.0, p)[1] == pytest.approx(1000 / 200)
+    for t in (2.51, 4.0, 9.0):  # after the ramp: the final speed, no acceleration
+        _, dtau, ddtau = K.reference_time(t, p)
+        assert dtau == pytest.approx(1000 / 200) and ddtau == 0.0
 
 
 @pytest.mark.parametrize(
