@@ -111,3 +111,26 @@ def test_speed_control_keeps_the_rigid_body_angle_bounded_over_100_s() -> None:
     t = ds.time.values
     slope = np.polyfit(t - t.mean(), rigid, 1)[0]  # rad/s; constant torque: ~ -0.05
     assert abs(slope) * 0.6 < 1e-6
+
+
+RAMP = ["model/driver=speed_ramp", "model.n1=200"]
+
+
+def test_speed_ramp_gain_start_and_duration() -> None:
+    """(n1_end/n1 - 1, ramp_start, ramp_duration) of the run-up; ramp_start null is 0 s and
+    any start >= 0 is allowed."""
+    assert params.speed_ramp(load_model(RAMP)) == (1000.0 / 200.0 - 1.0, 0.5, 20.0)
+    assert params.speed_ramp(load_model(RAMP + ["model.driver.ramp_start=null"]))[1] == 0.0
+    assert params.speed_ramp(load_model(RAMP + ["model.driver.ramp_start=0.25"]))[1] == 0.25
+    assert params.speed_ramp(load_model(["model.n1=200"])) == (0.0, 0.0, 0.0)
+
+
+@pytest.mark.parametrize("over, name", [
+    ("model.driver.n1_end=0", "model.driver.n1_end=0.0"),
+    ("model.driver.ramp_start=-0.1", "model.driver.ramp_start=-0.1"),
+    ("model.driver.ramp_duration=0", "model.driver.ramp_duration=0.0"),
+    ("model.driver.ramp_duration=null", "model.driver.ramp_duration=None"),
+])  # fmt: skip
+def test_a_ramp_that_cannot_run_is_named(over: str, name: str) -> None:
+    with pytest.raises(ConfigError, match=f"^{name}: "):
+        params.speed_ramp(load_model([*RAMP, over]))

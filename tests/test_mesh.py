@@ -103,6 +103,12 @@ def test_rectangular_tvms_needs_a_contact_ratio_in_1_2(eps: float) -> None:
     params.derive(load_model(over[1:]))  # tvms = none: the contact ratio is not used
 
 
+def test_a_contact_ratio_of_exactly_two_is_allowed() -> None:
+    """The interval (1, 2] is closed at 2: two pairs in contact all the time."""
+    model = load_model(["model.mesh.tvms=rectangular", "model.mesh.contact_ratio=2.0"])
+    assert params.derive(model).contact_ratio == 2.0
+
+
 # --- rectangular TVMS ---------------------------------------------------------------------
 def stiffness_along(t: np.ndarray, p: np.ndarray, theta1: float = 0.0) -> np.ndarray:
     s = np.zeros((t.size, K.NSTATE))
