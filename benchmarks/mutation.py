@@ -5,7 +5,8 @@
     python benchmarks/mutation.py kernel --jit off     # kernel tests in pure Python
     python benchmarks/mutation.py --summary            # print the recorded scores only
     python benchmarks/mutation.py --list               # modules, scopes and test commands
-    python benchmarks/mutation.py linear --tests tests/test_linear.py   # a quick first pass
+    python benchmarks/mutation.py linear --tests tests/test_linear.py   # a quick first pass,
+    python benchmarks/mutation.py linear --recheck     # then its survivors on the whole list
 
 Each module is mutated with only the tests relevant to it (``MODULES``; the runner stops at
 the first failure, ``-x``) in a scratch copy of the source tree (``src``, ``tests``,
@@ -290,19 +291,71 @@ def results(cache: Path) -> dict[str, object]:
     return {"counts": counts, "total": len(rows), "not_killed": bad}
 
 
+def scratch_copy(work: Path) -> dict[str, str]:
+    """Copy what the tests need (:data:`COPY`) into ``work``; the environment that points
+    the venv's Python (and numba's cache) at the copy."""
+    for name in COPY:
+        src = ROOT / name
+        if src.is_dir():
+            shutil.copytree(src, work / name, ignore=shutil.ignore_patterns(
+                "__pycache__", "*.pyc", ".pytest_cache"))
+        elif src.exists():
+            shutil.copy2(src, work / name)
+    return dict(os.environ, PYTHONPATH=str(work / "src"),
+                NUMBA_CACHE_DIR=str(work / ".numba_cache"))
+
+
+def apply_diff(source: str, diff: str) -> str:
+    """``source`` with the one-line mutant ``diff`` (as :func:`mutant_diff` writes it)."""
+    number = old = new = None
+    for line in diff.split("\n"):
+        if line.startswith("@@"):
+            number = int(line.split()[1].lstrip("-").split(",")[0])
+        elif line.startswith("-") and not line.startswith("---"):
+            old = line[1:]
+        elif line.startswith("+") and not line.startswith("+++"):
+            new = line[1:]
+    lines = source.split("\n")
+    if number is None or old is None or new is None or lines[number - 1] != old:
+        raise ValueError(f"the mutant does not apply to the current source:\n{diff}")
+    lines[number - 1] = new
+    return "\n".join(lines)
+
+
+def recheck(module: str, jit: bool) -> dict[str, object]:
+    """Try each mutant that the recorded run of ``module`` left alive (for instance a quick
+    first pass with ``--tests``) on the module's whole test list, one at a time in a scratch
+    copy, and record in its JSON (``rechecked``) which of them the list kills."""
+    path = OUT / f"{module}.json"
+    rec = json.loads(path.read_text())
+    tests = MODULES[module][0]
+    done = []
+    with tempfile.TemporaryDirectory(prefix=f"recheck-{module}-") as tmp:
+        work = Path(tmp)
+        env = scratch_copy(work)
+        if not jit:
+            env["NUMBA_DISABLE_JIT"] = "1"
+        target = work / SRC / f"{module}.py"
+        original = target.read_text()
+        for b in rec["not_killed"]:  # type: ignore[attr-defined]
+            target.write_text(apply_diff(original, b["diff"]))
+            rc = subprocess.run([sys.executable, "-c", _PYTEST, "-x", "-q", "-p",
+                                 "no:cacheprovider", *tests], cwd=work, env=env,
+                                capture_output=True).returncode  # fmt: skip
+            done.append({"id": b["id"], "line": b["line"], "killed": rc != 0})
+            print(f"{module} mutant {b['id']} (line {b['line']}): "
+                  f"{'killed' if rc else 'survived'}", flush=True)
+        target.write_text(original)
+    rec["rechecked"] = {"tests": tests, "mutants": done}
+    path.write_text(json.dumps(rec, indent=1))
+    return rec
+
+
 def run_module(module: str, jit: bool, all_types: bool, extra: list[str] | None = None
                ) -> dict[str, object]:
     with tempfile.TemporaryDirectory(prefix=f"mutation-{module}-") as tmp:
         work = Path(tmp)
-        for name in COPY:
-            src = ROOT / name
-            if src.is_dir():
-                shutil.copytree(src, work / name, ignore=shutil.ignore_patterns(
-                    "__pycache__", "*.pyc", ".pytest_cache"))
-            elif src.exists():
-                shutil.copy2(src, work / name)
-        env = dict(os.environ, PYTHONPATH=str(work / "src"),
-                   NUMBA_CACHE_DIR=str(work / ".numba_cache"))
+        env = scratch_copy(work)
         t0 = time.perf_counter()
         argv = [sys.executable, str(work / "benchmarks" / "mutation.py"), "--worker", module,
                 "--jit", "on" if jit else "off"] + (["--all-types"] if all_types else [])
@@ -358,6 +411,8 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--tests", help="comma-separated tests to run instead of the module's "
                     "(a quick first pass: try its survivors on the module's whole list)")
+    ap.add_argument("--recheck", action="store_true", help="try the survivors of the recorded "
+                    "run on the module's whole test list")
     ap.add_argument("--summary", action="store_true")
     ap.add_argument("--list", action="store_true")
     ap.add_argument("--worker", help=argparse.SUPPRESS)
@@ -389,6 +444,13 @@ def main() -> None:
             r = run_module(m, jit, a.all_types, extra)
             print(f"{m}: {r['counts']} in {r['wall_s']} s", flush=True)
 
+        if a.recheck:
+            for m in mods:
+                r = recheck(m, a.jit == "on" or (a.jit == "auto" and m not in JIT_OFF))
+                alive = [x["id"] for x in r["rechecked"]["mutants"] if not x["killed"]]
+                print(f"{m}: {len(alive)} of {len(r['not_killed'])} survive the whole list: "
+                      f"{alive}")
+            return
         with ThreadPoolExecutor(max_workers=a.jobs) as pool:
             list(pool.map(one, mods))
     summary()
