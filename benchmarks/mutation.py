@@ -138,8 +138,10 @@ MODULES: dict[str, tuple[list[str], list[str] | None]] = {
     "equilibrium": (["tests/test_static_scale.py", "tests/test_equilibrium.py",
                      "tests/test_oracles.py", "tests/test_divergence.py", "tests/test_driver.py",
                      "tests/test_mesh.py"], None),
-    "linear": (["tests/test_linear.py", "tests/test_dynamics.py", "tests/test_cli.py",
-                "tests/test_inertia.py"], None),
+    # the fast files first (the runner stops at the first failure); test_modal.py tests the
+    # undamped and damped modes of linear.py against closed forms and free vibration
+    "linear": (["tests/test_linear.py", "tests/test_inertia.py", "tests/test_modal.py",
+                "tests/test_dynamics.py", "tests/test_cli.py"], None),
     "integrate": (["tests/test_rk4_steps.py", "tests/test_dynamics.py",
                    "tests/test_offdefault.py", "tests/test_divergence.py"], None),
     "checks": (["tests/test_checks_limits.py", "tests/test_checks.py", "tests/test_config.py"],
