@@ -73,11 +73,13 @@ def test_undamped_zeroes_every_damping_and_only_those(base_p: np.ndarray) -> Non
 def test_undamped_stability_limit_is_the_imaginary_axis_bound(base_p: np.ndarray,
                                                               q_eq: np.ndarray) -> None:
     """Undamped, the eigenvalues are +-i w: RK4 is stable for w dt <= 2 sqrt(2), so the
-    limit is 2 sqrt(2) / w_max with w_max the highest natural frequency."""
+    limit is 2 sqrt(2) / w_max with w_max the highest natural frequency. Both come from the
+    same finite-difference Jacobian and the bisection ends within rounding of the bound:
+    they agree to 1.4e-13 (a bracket 1e5 times too wide leaves 5e-10)."""
     p = linear.undamped(base_p)
     w_max = 2 * np.pi * linear.modes(q_eq, p).frequencies[-1]
     limit = linear.rk4_stability_limit(q_eq, p)
-    assert limit * w_max == pytest.approx(2 * math.sqrt(2), rel=1e-4)
+    assert limit * w_max == pytest.approx(2 * math.sqrt(2), rel=1e-11)
     # damping moves the eigenvalues off the axis and changes the bound (the base case)
     damped = linear.rk4_stability_limit(q_eq, base_p)
     assert damped != pytest.approx(limit, rel=1e-6)
