@@ -105,3 +105,16 @@ def test_stability_limit_uses_the_stiffest_mesh_level() -> None:
     tvms_limit = linear.rk4_stability_limit(q, p)
     assert tvms_limit == pytest.approx(linear.rk4_stability_limit(q, stiff), rel=1e-9)
     assert tvms_limit < linear.rk4_stability_limit(q, params.with_values(p, tvms=0.0))
+
+
+def test_the_linearised_matrices_are_symmetric_to_difference_error(base_p: np.ndarray,
+                                                                  q_eq: np.ndarray) -> None:
+    """The static problem has a potential and symmetric dampers, so K and C of the
+    finite-difference Jacobian are symmetric to its error (5e-10 here; the modal file's
+    ``matrix_asymmetry``), and the zero C of the undamped system adds no asymmetry."""
+    ps = static_parameters(base_p)
+    damped = linear.linear_system(q_eq, ps)
+    assert 0.0 < damped.asymmetry < 1e-7
+    undamped = linear.linear_system(q_eq, linear.undamped(ps))
+    assert np.all(undamped.C == 0.0)
+    assert undamped.asymmetry == damped.asymmetry  # that of K: the dampers add less than it
