@@ -19,6 +19,7 @@ from gearpipe.linear import (
     at_cage_angles,
     damped_modes,
     elastic_modes,
+    linear_system,
     modes,
     undamped,
 )
@@ -275,3 +276,20 @@ def test_bad_settings_stop_with_one_line_and_no_file(tmp_path, base_model):
         with pytest.raises(ConfigError, match=rf"^modes\.{key}="):
             modal.modes_file(base_model, path, tmp_path / "modes.nc")
         assert not (tmp_path / "modes.nc").exists()
+
+
+def test_a_slow_speed_controller_keeps_its_low_mode() -> None:
+    """Speed control grounds the rigid-body mode at the controller's bandwidth (ki = J w_c^2):
+    at 0.05 Hz its w^2 = 0.099 (rad/s)^2, and the full problem (no rigid mode taken out)
+    returns it as is, not clipped up with the rounding of a zero eigenvalue."""
+    from gearpipe import params
+    from gearpipe.config import load_model
+    from gearpipe.equilibrium import static_parameters
+
+    model = load_model(["model/driver=speed_control", "model.driver.bandwidth_Hz=0.05"])
+    p = params.pack(model)
+    q = static_equilibrium(p)
+    system = linear_system(q, undamped(static_parameters(p)))
+    f, _ = elastic_modes(system, None)
+    assert f[0] == pytest.approx(0.05, rel=1e-4)
+    assert f[1] > 20  # the elastic modes
