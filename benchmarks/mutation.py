@@ -339,7 +339,9 @@ def recheck(module: str, jit: bool) -> dict[str, object]:
             env["NUMBA_DISABLE_JIT"] = "1"
         target = work / SRC / f"{module}.py"
         original = target.read_text()
-        for b in rec["not_killed"]:  # type: ignore[attr-defined]
+        # a timeout counts as killed (mutmut's convention; often an endless loop)
+        alive = [b for b in rec["not_killed"] if b["status"] == "survived"]  # type: ignore[attr-defined]
+        for b in alive:
             target.write_text(apply_diff(original, b["diff"]))
             rc = subprocess.run([sys.executable, "-c", _PYTEST, "-x", "-q", "-p",
                                  "no:cacheprovider", *tests], cwd=work, env=env,
@@ -450,8 +452,8 @@ def main() -> None:
             for m in mods:
                 r = recheck(m, a.jit == "on" or (a.jit == "auto" and m not in JIT_OFF))
                 alive = [x["id"] for x in r["rechecked"]["mutants"] if not x["killed"]]
-                print(f"{m}: {len(alive)} of {len(r['not_killed'])} survive the whole list: "
-                      f"{alive}")
+                print(f"{m}: {len(alive)} of {len(r['rechecked']['mutants'])} survive the "
+                      f"whole list: {alive}")
             return
         with ThreadPoolExecutor(max_workers=a.jobs) as pool:
             list(pool.map(one, mods))
