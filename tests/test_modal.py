@@ -53,14 +53,19 @@ def test_two_mass_chain_grounded_closed_form():
     assert np.allclose(V.T @ M @ V, np.eye(2), atol=1e-12)  # unit modal mass
 
 
-def test_free_two_mass_chain_rigid_mode_and_damping_closed_form():
+@pytest.mark.parametrize("scale", [1.0, 10.0])
+def test_free_two_mass_chain_rigid_mode_and_damping_closed_form(scale: float):
     """Free-free pair k, c between m1 and m2: the rigid mode at 0 exactly, the elastic one at
-    w_n^2 = k/mu (mu = m1 m2/(m1 + m2)), zeta = c/(2 sqrt(k mu)), w_d = w_n sqrt(1 - zeta^2)."""
-    m1, m2, k, c = 2.0, 5.0, 1.0e6, 300.0
+    w_n^2 = k/mu (mu = m1 m2/(m1 + m2)), zeta = c/(2 sqrt(k mu)), w_d = w_n sqrt(1 - zeta^2);
+    every shape of unit modal mass. Masses, stiffness and damping times ``scale`` keep the
+    frequencies and the damping ratio (tens of kilograms, as the gears: the pairing of the
+    state-space eigenvectors with the modes must not depend on the mass scale)."""
+    m1, m2, k, c = 2.0 * scale, 5.0 * scale, 1.0e6 * scale, 300.0 * scale
     M = np.diag([m1, m2])
     E = np.array([[1.0, -1.0], [-1.0, 1.0]])
     sys_ = LinearSystem(M=M, C=c * E, K=k * E, asymmetry=0.0)
     f, V = elastic_modes(sys_, np.array([1.0, 1.0]))
+    assert np.allclose(V.T @ M @ V, np.eye(2), atol=1e-12)  # the rigid mode's too
     mu = m1 * m2 / (m1 + m2)
     wn = math.sqrt(k / mu)
     assert f[0] == 0.0
@@ -293,3 +298,30 @@ def test_a_slow_speed_controller_keeps_its_low_mode() -> None:
     f, _ = elastic_modes(system, None)
     assert f[0] == pytest.approx(0.05, rel=1e-4)
     assert f[1] > 20  # the elastic modes
+
+
+def test_rigid_residual_closed_form():
+    """|K u| / (|K|_2 |u|): K = diag(2, 1), u = (0, 3) gives 3 / (2 x 3) = 1/2, and a mode
+    that changes no deflection gives 0."""
+    from gearpipe.linear import rigid_residual
+
+    sys_ = LinearSystem(M=np.eye(2), C=np.zeros((2, 2)), K=np.diag([2.0, 1.0]), asymmetry=0.0)
+    assert rigid_residual(sys_, np.array([0.0, 3.0])) == pytest.approx(0.5, rel=1e-15)
+    free = LinearSystem(M=np.eye(2), C=np.zeros((2, 2)), K=np.array([[1.0, -1.0], [-1.0, 1.0]]),
+                        asymmetry=0.0)  # fmt: skip
+    assert rigid_residual(free, np.array([2.0, 2.0])) == 0.0
+
+
+def test_the_two_routes_to_the_undamped_modes_agree(base_p, q_eq):
+    """``modes`` (the full problem through the Cholesky factor of M, at t = 0) and
+    ``elastic_modes`` of ``linear_system`` at its default t = 0 (the rigid-body mode
+    projected out) give the same elastic frequencies: 3e-13 apart here, while the cages'
+    positions at t = 1 s move them by 6 %."""
+    from gearpipe.equilibrium import static_parameters
+    from gearpipe.params import rigid_body_mode
+
+    ps = undamped(static_parameters(base_p))
+    full = modes(q_eq, base_p).frequencies
+    projected, _ = elastic_modes(linear_system(q_eq, ps), rigid_body_mode(ps))
+    assert projected[0] == 0.0
+    np.testing.assert_allclose(projected[1:], full[1:], rtol=1e-9)
