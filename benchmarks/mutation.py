@@ -339,16 +339,24 @@ def recheck(module: str, jit: bool) -> dict[str, object]:
             env["NUMBA_DISABLE_JIT"] = "1"
         target = work / SRC / f"{module}.py"
         original = target.read_text()
+        argv = [sys.executable, "-c", _PYTEST, "-x", "-q", "-p", "no:cacheprovider", *tests]
+        t0 = time.perf_counter()
+        if subprocess.run(argv, cwd=work, env=env, capture_output=True).returncode:
+            raise SystemExit(f"{module}: its tests fail without a mutant")
+        limit = 5 * (time.perf_counter() - t0) + 30  # s; beyond: a timeout, as in mutmut
         # a timeout counts as killed (mutmut's convention; often an endless loop)
         alive = [b for b in rec["not_killed"] if b["status"] == "survived"]  # type: ignore[attr-defined]
         for b in alive:
             target.write_text(apply_diff(original, b["diff"]))
-            rc = subprocess.run([sys.executable, "-c", _PYTEST, "-x", "-q", "-p",
-                                 "no:cacheprovider", *tests], cwd=work, env=env,
-                                capture_output=True).returncode  # fmt: skip
-            done.append({"id": b["id"], "line": b["line"], "killed": rc != 0})
-            print(f"{module} mutant {b['id']} (line {b['line']}): "
-                  f"{'killed' if rc else 'survived'}", flush=True)
+            try:
+                rc = subprocess.run(argv, cwd=work, env=env, capture_output=True,
+                                    timeout=limit).returncode
+                verdict = "killed" if rc else "survived"
+            except subprocess.TimeoutExpired:
+                verdict = "timeout"
+            done.append({"id": b["id"], "line": b["line"], "killed": verdict != "survived",
+                         "verdict": verdict})
+            print(f"{module} mutant {b['id']} (line {b['line']}): {verdict}", flush=True)
         target.write_text(original)
     rec["rechecked"] = {"tests": tests, "mutants": done}
     path.write_text(json.dumps(rec, indent=1))
