@@ -78,6 +78,19 @@ def test_non_finite_state_fails_at_the_first_step(base_p: np.ndarray, q_eq: np.n
     assert info.value.t == pytest.approx(2e-5)
 
 
+@pytest.mark.parametrize("coordinate", ["x1", "yb3", "theta2"])
+def test_the_non_finite_coordinate_is_named(base_p: np.ndarray, q_eq: np.ndarray,
+                                            coordinate: str) -> None:
+    """A NaN in one coordinate is named as that coordinate, not as the first of those whose
+    deviation it spoils through the rigid-body projection (constant torque: w . dq is NaN)."""
+    g = Guard.around_equilibrium(q_eq, base_p, 10.0)
+    assert np.any(g.w)  # the rigid-body rotation is projected out
+    s = np.concatenate([q_eq, np.zeros(K.NDOF)])
+    s[K.COORDS.index(coordinate)] = np.nan
+    e = g.error(0.1, s)
+    assert e.coordinate == coordinate and str(e).endswith(f"{coordinate} became non-finite")
+
+
 @pytest.mark.parametrize("solver", ["rk4", "dop853"])
 def test_message_names_coordinate_amount_and_setting(solver: str) -> None:
     """Eccentricity 1 mm on gear 2 with a limit of 1 x the static scale: y2 swings out."""

@@ -101,7 +101,9 @@ class Guard:
         d = self.deviation(s)
         ratio = np.where(np.isfinite(d), np.abs(d) / self.limit, np.inf)
         if not np.all(np.isfinite(s[: K.NDOF])):
-            ratio = np.where(np.isfinite(s[: K.NDOF]), ratio, np.inf)
+            # a coordinate that is itself non-finite (the rigid-body projection spreads a
+            # NaN of one to the deviation of every other)
+            ratio = np.where(np.isfinite(s[: K.NDOF]), 0.0, np.inf)
         j = int(np.argmax(ratio))
         name = K.COORDS[j]
         unit = "rad" if name.startswith("theta") else "m"
