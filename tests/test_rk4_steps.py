@@ -11,6 +11,7 @@ import subprocess
 import sys
 import textwrap
 from pathlib import Path
+from typing import ClassVar
 
 import numpy as np
 import pytest
@@ -166,3 +167,50 @@ def test_no_write_out_of_bounds_in_pure_python() -> None:
     r = subprocess.run([sys.executable, "-c", PURE_PYTHON], env=env, capture_output=True,
                        text=True, timeout=300)  # fmt: skip
     assert r.returncode == 0 and r.stdout.strip() == "ok", r.stderr[-2000:]
+
+
+class _Bar:
+    """Stands in for tqdm: records what the integrator tells its progress bar."""
+
+    made: ClassVar[list[_Bar]] = []
+
+    def __init__(self, total: float, leave: bool = True, **_: object) -> None:
+        self.total, self.leave, self.done, self.closed = total, leave, 0.0, False
+        _Bar.made.append(self)
+
+    def update(self, n: float) -> None:
+        self.done += n
+
+    def close(self) -> None:
+        self.closed = True
+
+
+class _Terminal:
+    def isatty(self) -> bool:
+        return True
+
+    def write(self, text: str) -> int:
+        return len(text)
+
+    def flush(self) -> None:
+        pass
+
+
+def test_the_progress_bar_counts_simulated_seconds(base_p: np.ndarray,
+                                                   monkeypatch: pytest.MonkeyPatch) -> None:
+    """On a terminal (``progress=None``) the bar runs in simulated seconds, transient
+    included, up to the last stored sample (t_end - dt k: the window is half-open), and
+    leaves no line behind; ``progress=False`` shows none."""
+    import tqdm
+
+    monkeypatch.setattr(tqdm, "tqdm", _Bar)
+    monkeypatch.setattr(sys, "stderr", _Terminal())
+    _Bar.made.clear()
+    p, s0 = free_rotation(base_p)
+    grid = Grid.from_solver(1e-3, 0.05, 0.02, 5)
+    times, _ = rk4(s0, p, grid, guard=1.0, progress=None)
+    (bar,) = _Bar.made
+    assert bar.total == pytest.approx(times[-1], rel=1e-12) == 0.045
+    assert bar.done == pytest.approx(bar.total, rel=1e-12) and bar.closed and not bar.leave
+    rk4(s0, p, grid, guard=1.0, progress=False)
+    assert len(_Bar.made) == 1
