@@ -103,6 +103,9 @@ def test_message_names_coordinate_amount_and_setting(solver: str) -> None:
     assert "solver.divergence_factor = 1" in msg and "y2 deviates" in msg
     assert e.coordinate == "y2" and 0 < e.t < 0.05
     assert abs(e.deviation) >= e.limit * (1 - 1e-9) > 0  # DOP853: the event root, at it
+    # where it crossed: RK4 at the first step beyond (y2 moves ~1e-3 of the limit a step),
+    # DOP853 at the root of its terminal event
+    assert abs(e.deviation) < e.limit * (1.01 if solver == "rk4" else 1 + 1e-6)
     assert e.limit == pytest.approx(1e-3)  # static scale = rho2 = 1 mm here
     run(load([*over[:3], "solver.divergence_factor=100", f"solver={solver}"]))  # passes
 
