@@ -70,3 +70,17 @@ def test_variable_compliance_frequency_of_a_rigid_loaded_bearing() -> None:
         amp = np.abs(np.fft.rfft(sig * np.hanning(n)))
         freq = np.fft.rfftfreq(n, 1 / fs)
         assert freq[np.argmax(amp)] == pytest.approx(f_vc, abs=0.5)
+
+
+@pytest.mark.parametrize("nb", [3, 8, 47, 48])
+def test_every_ball_count_matches_the_reference(nb: int) -> None:
+    """The tabulated pitch angles hold for every count the checks allow, up to the table's
+    last row (``NB_MAX`` = 48): the kernel's ball forces equal the per-ball trigonometry
+    of the reference at random displacements and cage angles."""
+    rng = np.random.default_rng(nb)
+    for _ in range(50):
+        xb, yb = rng.normal(scale=3e-5, size=2)
+        phase = rng.uniform(0, 2 * np.pi)
+        got = K.bearing_force(xb, yb, math.cos(phase), math.sin(phase), nb, KB, GAMMA0)
+        ref = R.bearing_force(xb, yb, R.ball_angles(phase, nb, 1.0), KB, GAMMA0)
+        np.testing.assert_allclose(got, ref, rtol=1e-10, atol=1e-9)
