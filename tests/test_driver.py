@@ -134,3 +134,14 @@ def test_speed_ramp_gain_start_and_duration() -> None:
 def test_a_ramp_that_cannot_run_is_named(over: str, name: str) -> None:
     with pytest.raises(ConfigError, match=f"^{name}: "):
         params.speed_ramp(load_model([*RAMP, over]))
+
+
+def test_a_slow_controller_is_still_speed_control() -> None:
+    """Any integral gain grounds the rigid-body rotation: a 0.01 Hz controller, whose
+    ki = J w_c^2 is below 1 N m/rad, is speed control for the static problem too."""
+    from gearpipe.equilibrium import speed_controlled
+
+    p = params.pack(load_model([*SPEED, "model.driver.bandwidth_Hz=0.01"]))
+    assert 0.0 < p[K.P_KI] < 1.0
+    assert speed_controlled(p)
+    assert not speed_controlled(params.pack(load_model()))
