@@ -19,7 +19,8 @@ def random_states(q_eq: np.ndarray, n: int, seed: int = 7) -> tuple[np.ndarray, 
 
 
 def test_rhs_matches_reference(base_p: np.ndarray, q_eq: np.ndarray) -> None:
-    p = params.with_values(base_p, rho1=1e-3, rho2=3e-3)  # make the eccentric terms count
+    # make the eccentric terms and the phase of the transmission error count
+    p = params.with_values(base_p, rho1=1e-3, rho2=3e-3, phie=0.7)
     out = np.empty(K.NSTATE)
     for t, s in zip(*random_states(q_eq, 50)):
         K.rhs(t, s, p, out)
