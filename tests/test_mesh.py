@@ -329,12 +329,33 @@ def test_no_static_mesh_load_starts_at_the_drive_side_edge() -> None:
     over = ["model.Td=0", "model.mesh.backlash=1e-5"]
     p = params.pack(load_model(over))
     q = static_equilibrium(p)
-    assert abs(R.mesh_deflection(0.0, q, np.zeros(K.NDOF), static_parameters(p))[0]) < 1e-15
+    # delta of the run's own mean mesh (e_m unshifted): the drive side's edge, not the back's
+    assert abs(R.mesh_deflection(0.0, q, np.zeros(K.NDOF), _static_mesh(p))[0]) < 1e-15
     ds = run(load([*over, "solver.progress=false", "solver.t_end=0.2", "solver.t_keep=0.1"]))
     p0 = params.pack(load_model(["model.Td=0"]))
     expected = modes(static_equilibrium(p0), p0).frequencies
     np.testing.assert_allclose(ds.attrs["natural_frequencies_Hz"][1:], expected[1:], rtol=1e-9)
     assert 0 < ds.attrs["mesh_separated_fraction"] < 1
+
+
+def _static_mesh(p: np.ndarray) -> np.ndarray:
+    """The run's parameters without eccentricity or TE fluctuation (the static problem's),
+    its mean transmission error e_m kept as configured."""
+    return params.with_values(p, rho1=0.0, rho2=0.0, er=0.0)
+
+
+def test_a_small_drive_load_is_carried_on_the_drive_side() -> None:
+    """Td = 0.01 N m (a mesh force of 0.1 N) with backlash: the static teeth touch on the
+    drive side (delta = F/km > 0), whatever the size of the load; only a negative load
+    puts them on the back side (delta < -backlash)."""
+    for td, side in ((0.01, 1.0), (-0.01, -1.0)):
+        p = params.pack(load_model([f"model.Td={td}", "model.mesh.backlash=1e-5"]))
+        q = static_equilibrium(p)
+        delta = R.mesh_deflection(0.0, q, np.zeros(K.NDOF), _static_mesh(p))[0]
+        if side > 0:
+            assert 0.0 < delta < 1e-10
+        else:
+            assert -1e-5 - 1e-10 < delta < -1e-5
 
 
 def _theta2(over: list[str], dt: float) -> np.ndarray:
