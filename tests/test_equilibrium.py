@@ -102,3 +102,31 @@ def test_the_force_balance_guess_is_the_equilibrium(overrides: list[str]) -> Non
     assert loaded.sum() >= 9
     np.testing.assert_allclose(guess[loaded], q[loaded], rtol=1e-9)
     np.testing.assert_allclose(guess[~loaded], q[~loaded], atol=1e-12)
+
+
+def test_support_reaction_is_the_kernels_vertical_ball_force(base_p: np.ndarray,
+                                                            q_eq: np.ndarray) -> None:
+    """At any configuration (here each ring displaced sideways as well as down) the support
+    reaction is the sum of the kernel's vertical ball forces with the cages at t = 0."""
+    q = q_eq.copy()
+    q[[K.I_XB1, K.I_XB2, K.I_XB3, K.I_XB4]] = [2e-5, -1.5e-5, 1e-5, -3e-5]
+    total = 0.0
+    for ix, iy, off in ((K.I_XB1, K.I_YB1, 0), (K.I_XB2, K.I_YB2, 0),
+                        (K.I_XB3, K.I_YB3, K.P_KB2 - K.P_KB1),
+                        (K.I_XB4, K.I_YB4, K.P_KB2 - K.P_KB1)):  # fmt: skip
+        total += K.bearing_force(q[ix], q[iy], 1.0, 0.0, int(base_p[K.P_NB1 + off]),
+                                 base_p[K.P_KB1 + off], base_p[K.P_GAM1 + off])[1]  # fmt: skip
+    assert support_reaction(q, base_p) == pytest.approx(total, rel=1e-12)
+    assert abs(support_reaction(q, base_p) - support_reaction(q_eq, base_p)) > 1.0  # N
+
+
+@pytest.mark.parametrize("over", [[], ["model/driver=speed_control", "model.Tl=600"]])
+def test_static_mesh_load_is_the_mesh_force_at_equilibrium(over: list[str]) -> None:
+    """``static_mesh_load`` (N) is the mesh force of the static equilibrium: Td/rb1 with the
+    constant-torque driver, Tl/rb2 under speed control (the controller balances Tl)."""
+    from gearpipe.equilibrium import static_mesh_load
+
+    p = params.pack(load_model(over))
+    s = np.concatenate([static_equilibrium(p), np.zeros(K.NDOF)])
+    fm = K.forces(np.zeros(1), s[None, :], static_parameters(p))[0, 0]
+    assert static_mesh_load(p) == pytest.approx(fm, rel=1e-6)
