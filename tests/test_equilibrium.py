@@ -130,3 +130,15 @@ def test_static_mesh_load_is_the_mesh_force_at_equilibrium(over: list[str]) -> N
     s = np.concatenate([static_equilibrium(p), np.zeros(K.NDOF)])
     fm = K.forces(np.zeros(1), s[None, :], static_parameters(p))[0, 0]
     assert static_mesh_load(p) == pytest.approx(fm, rel=1e-6)
+
+
+@pytest.mark.parametrize("load", [1500.0, -700.0, 0.5, -0.5, 0.0])
+def test_a_bearing_sag_carries_its_load(base_p: np.ndarray, load: float) -> None:
+    """The vertical ring displacement of the initial guess makes the balls push with the
+    load (N, + up), small loads and a zero load (no sag) included."""
+    from gearpipe.equilibrium import _ball_force, _bearing_sag
+
+    y = _bearing_sag(load, base_p, K.P_KB1)
+    assert _ball_force(0.0, y, base_p, K.P_KB1)[1] == pytest.approx(load, rel=1e-9, abs=1e-9)
+    if load == 0.0:
+        assert y == 0.0

@@ -37,6 +37,7 @@ def test_forces_match_reference(base_p: np.ndarray, q_eq: np.ndarray) -> None:
         delta, ddelta, _ = R.mesh_deflection(t[k], q, v, base_p)
         assert np.isclose(res[k, 9], delta, rtol=1e-12, atol=1e-18)
         assert np.isclose(res[k, 0], P["km"] * delta + P["cm"] * ddelta, rtol=1e-10)
+        assert res[k, 10] == P["km"] and res[k, 11] == 1.0  # no backlash: always in contact
         for ib, (xi, yi, suffix) in enumerate(R.BEARINGS):
             phi = R.ball_angles(t[k], int(P["nb" + suffix]), P["wc" + suffix])
             f = R.bearing_force(q[xi], q[yi], phi, P["kb" + suffix], P["gam" + suffix])
