@@ -99,6 +99,24 @@ def test_the_loop_is_classical_rk4_on_the_loaded_model(base_p: np.ndarray,
     assert np.abs(out[-1] - s0).max() > 0  # the steps moved the state
 
 
+def test_a_rigid_rotation_from_a_twisted_reference_passes(base_p: np.ndarray,
+                                                         q_eq: np.ndarray) -> None:
+    """The rigid-body coefficient is c = w . (q - q_ref): a rigid rotation of 3 rad from a
+    reference already rotated by 0.5 rad (w . q_ref = 0.5) is no deviation, and 1 urad of
+    x1 on top of it is one of 1 urad."""
+    from gearpipe.inertia import rigid_body_projection
+
+    u, w = rigid_body_projection(base_p)  # w . u = 1
+    q_ref = q_eq + 0.5 * u
+    inv = np.full(K.NDOF, 1e6)  # limit 1 um or 1 urad
+    s = np.concatenate([q_ref + 3.0 * u, np.zeros(K.NDOF)])
+    assert not K.deviation_exceeded(s, q_ref, u, w, inv)
+    s[K.I_X1] += 0.99e-6
+    assert not K.deviation_exceeded(s, q_ref, u, w, inv)
+    s[K.I_X1] += 0.02e-6
+    assert K.deviation_exceeded(s, q_ref, u, w, inv)
+
+
 def test_the_first_failing_step_is_returned(base_p: np.ndarray) -> None:
     """theta2 = V rb1 t (the fastest coordinate, rb1 > rb2) crosses the limit between
     steps 6 and 7 (counted from i0 = 4)."""

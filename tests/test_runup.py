@@ -77,6 +77,10 @@ def test_ramp_rhs_is_the_constant_speed_rhs_at_the_instantaneous_speed() -> None
             ref[K.NDOF + i] -= w * ddtau
         np.testing.assert_allclose(out, ref, rtol=1e-9, atol=1e-12 * np.abs(ref).max())
         assert (ddtau > 0) == (t < 2.5)
+        # the stored forces too (mesh force and deflection rate use the reference speeds)
+        f = K.forces(np.array([t]), s[None, :], p)[0]
+        fc = K.forces(np.array([tau / dtau]), s[None, :], pc)[0]
+        np.testing.assert_allclose(f, fc, rtol=1e-9, atol=1e-15)
 
 
 def test_reference_time_is_the_integral_of_the_speed() -> None:
