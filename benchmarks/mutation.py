@@ -451,14 +451,16 @@ def main() -> None:
             [f"--sample={a.sample}", f"--seed={a.seed}"] if a.sample else []) + (
             [f"--tests={a.tests}"] if a.tests else [])
 
+        def jit(m: str) -> bool:
+            return a.jit == "on" or (a.jit == "auto" and m not in JIT_OFF)
+
         def one(m: str) -> None:
-            jit = a.jit == "on" or (a.jit == "auto" and m not in JIT_OFF)
-            r = run_module(m, jit, a.all_types, extra)
+            r = run_module(m, jit(m), a.all_types, extra)
             print(f"{m}: {r['counts']} in {r['wall_s']} s", flush=True)
 
         if a.recheck:
             for m in mods:
-                r = recheck(m, a.jit == "on" or (a.jit == "auto" and m not in JIT_OFF))
+                r = recheck(m, jit(m))
                 alive = [x["id"] for x in r["rechecked"]["mutants"] if not x["killed"]]
                 print(f"{m}: {len(alive)} of {len(r['rechecked']['mutants'])} survive the "
                       f"whole list: {alive}")
