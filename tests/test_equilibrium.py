@@ -110,10 +110,11 @@ def test_support_reaction_is_the_kernels_vertical_ball_force(base_p: np.ndarray,
     reaction is the sum of the kernel's vertical ball forces with the cages at t = 0."""
     q = q_eq.copy()
     q[[K.I_XB1, K.I_XB2, K.I_XB3, K.I_XB4]] = [2e-5, -1.5e-5, 1e-5, -3e-5]
+    from gearpipe.equilibrium import BEARINGS
+
     total = 0.0
-    for ix, iy, off in ((K.I_XB1, K.I_YB1, 0), (K.I_XB2, K.I_YB2, 0),
-                        (K.I_XB3, K.I_YB3, K.P_KB2 - K.P_KB1),
-                        (K.I_XB4, K.I_YB4, K.P_KB2 - K.P_KB1)):  # fmt: skip
+    for ix, iy, ikb in BEARINGS:
+        off = ikb - K.P_KB1
         total += K.bearing_force(q[ix], q[iy], 1.0, 0.0, int(base_p[K.P_NB1 + off]),
                                  base_p[K.P_KB1 + off], base_p[K.P_GAM1 + off])[1]  # fmt: skip
     assert support_reaction(q, base_p) == pytest.approx(total, rel=1e-12)
