@@ -21,11 +21,12 @@ ROOT = Path(__file__).resolve().parents[1]
 TINY = ROOT / "conf" / "pipeline" / "tiny.yaml"
 
 
-def snakemake(*args: str, cwd: Path, timeout: float = 900,
-              numba_cache: Path | None = None) -> subprocess.CompletedProcess[str]:
+def snakemake(*args: str, cwd: Path, timeout: float = 900, numba_cache: Path | None = None,
+              env: dict[str, str] | None = None) -> subprocess.CompletedProcess[str]:
     """Snakemake on the repository's Snakefile in ``cwd``; numba's cache is its default
-    (beside the source, warmed by tests/conftest.py) unless ``numba_cache`` is given."""
-    env = dict(os.environ)
+    (beside the source, warmed by tests/conftest.py) unless ``numba_cache`` is given;
+    ``env``: variables added to the environment."""
+    env = {**os.environ, **(env or {})}
     env.pop("NUMBA_CACHE_DIR", None)
     if numba_cache is not None:
         env["NUMBA_CACHE_DIR"] = str(numba_cache)
@@ -34,8 +35,11 @@ def snakemake(*args: str, cwd: Path, timeout: float = 900,
     return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, env=env, timeout=timeout)
 
 
-#: the rules of one chunk of runs or spectra (workflow/rules/simulate.smk, spectra.smk)
-CHUNK_RULE = re.compile(r"^(simulate|spectrum)_(" + "|".join(E.names()) + r")_\d+_\d+$")
+#: the rules of one chunk of runs or spectra (workflow/rules/simulate.smk, spectra.smk): of a
+#: sweep's points, or of single runs (simulate_singles_<first>_<last>, experiment names)
+_NAMES = "|".join(E.names())
+CHUNK_RULE = re.compile(
+    rf"^(simulate|spectrum)_(({_NAMES})_\d+_\d+|singles_({_NAMES})_({_NAMES}))$")
 
 
 def job_counts(out: str) -> dict[str, int]:
@@ -54,23 +58,40 @@ def job_counts(out: str) -> dict[str, int]:
     return counts
 
 
+#: the single runs of the figures (one point each), one chunk: simulate_singles_<first>_<last>
+SINGLES = [e for e in E.names() if not E.sweep_axis(e) and E.store(e) == "full"]
+SINGLES_LABEL = batch.label(SINGLES)
+
+
 def n_chunks(experiments: list[str], size: int = 126) -> int:
     """Chunks of the experiments' points (conf/pipeline/defaults.yaml: 126 a chunk)."""
     return sum(len(batch.chunks([p.id for p in E.points(e)], size)) for e in experiments)
 
 
+#: modules the workflow's parse must not import (each start of Snakemake, and of each of
+#: its cluster jobs, would pay for them: 0.7 s for xarray and matplotlib together)
+HEAVY = ("xarray", "matplotlib", "numba", "scipy", "netCDF4", "sympy")
+
+
 @pytest.mark.workflow
 def test_dry_run_plans_every_output(tmp_path: Path) -> None:
-    r = snakemake("-n", "figures", cwd=tmp_path)
+    """Every output planned, the single runs of the figures in one chunk (one process for
+    the four paper runs, docs/decisions.md D15), and no heavy module imported to plan."""
+    r = snakemake("-n", "figures", cwd=tmp_path, env={"PYTHONPROFILEIMPORTTIME": "1"})
     assert r.returncode == 0, r.stdout + r.stderr
+    imported = {line.split("|")[-1].strip() for line in r.stderr.splitlines()
+                if line.startswith("import time:")}
+    assert "gearpipe.experiments" in imported  # the import log is there
+    assert not imported & set(HEAVY), sorted(imported & set(HEAVY))
     counts = job_counts(r.stdout)
     paper = [e for e in E.names() if E.store(e) == "full"]  # speed_fine: not in figures
+    sweeps = [e for e in paper if E.sweep_axis(e)]
     n_points = sum(len(E.points(e)) for e in paper)
-    n_sweeps = sum(1 for e in paper if E.sweep_axis(e))
-    assert counts["warm_numba"] == 1
-    assert counts["simulate"] == counts["spectrum"] == n_chunks(paper) < n_points
+    assert len(SINGLES) >= 4 and counts["warm_numba"] == 1
+    assert f"simulate_singles_{SINGLES_LABEL}" in r.stdout
+    assert counts["simulate"] == counts["spectrum"] == n_chunks(sweeps) + 1 < n_points
     assert n_points >= 3 + 33 + 11 + 31
-    assert counts["waterfall"] == n_sweeps
+    assert counts["waterfall"] == len(sweeps)
     assert counts["figure"] == len(FIGURES)
     assert counts["table1"] == 1 and counts["report"] == 1
     # the report's Campbell citations (docs/decisions.md D17): the two modal jobs, no runs
@@ -125,14 +146,14 @@ def test_tiny_pipeline_end_to_end(tiny: Path) -> None:
                 assert {"units", "long_name"} <= set(ds[name].attrs), (f, name)
     with xr.open_dataset(res / "waterfall" / "speed.nc", engine="netcdf4") as w:
         assert list(w.n1.values) == [300.0, 600.0, 900.0] and w.n1.attrs["units"] == "rpm"
-    assert (res / "benchmarks" / "simulate" / "fig04" / "000_000.tsv").exists()
+    assert (res / "benchmarks" / "simulate" / "singles" / f"{SINGLES_LABEL}.tsv").exists()
     # numba compiled once, in warm_numba, into the cache it was given: no job wrote to the
     # cache after it
     warm = res / ".numba_cache" / "warm.txt"
     assert f"cache_dir {tmp_path / 'numba'}" in warm.read_text()
     cached = [f for f in (tmp_path / "numba").rglob("*") if f.suffix in (".nbi", ".nbc")]
     assert cached and all(f.stat().st_mtime <= warm.stat().st_mtime for f in cached)
-    assert (res / "logs" / "simulate" / "fig04" / "000_000.log").read_text().strip()
+    assert (res / "logs" / "simulate" / "singles" / f"{SINGLES_LABEL}.log").read_text().strip()
 
     # right after a full run nothing is left to do
     r = snakemake("-n", "figures", "--configfile", str(TINY), cwd=tmp_path)
@@ -268,6 +289,7 @@ def test_failed_job_leaves_no_output(tmp_path: Path) -> None:
     assert r.returncode != 0
     assert not (tmp_path / "results" / "runs" / "fig04" / "000.nc").exists()
     assert not list((tmp_path / "results" / "runs").glob("**/*.nc*"))
-    log = (tmp_path / "results" / "logs" / "simulate" / "fig04" / "000_000.log").read_text()
+    log = (tmp_path / "results" / "logs" / "simulate" / "singles" / f"{SINGLES_LABEL}.log")
+    log = log.read_text()
     assert "diverged" in log or "t =" in log, log
     shutil.rmtree(tmp_path / "results", ignore_errors=True)

@@ -80,8 +80,11 @@ def build(
     config_yaml: str,
     derived: Derived,
     extra_attrs: Mapping[str, Any] | None = None,
+    extra_vars: Mapping[str, Any] | None = None,
 ) -> xr.Dataset:
-    """Dataset of one run from the stored states (n, 32) and forces (n, NFORCE)."""
+    """Dataset of one run from the stored states (n, 32) and forces (n, NFORCE);
+    ``extra_vars`` (name -> (dims, values, attrs)) are added after them, in one construction
+    (a later ``assign`` would copy and align every variable again: 2-3 ms a run)."""
     from . import kernel as K  # here: reading and writing files need no numba
 
     data: dict[str, Any] = {}
@@ -150,6 +153,7 @@ def build(
     attrs.update(mesh_attrs)
     if extra_attrs:
         attrs.update(extra_attrs)
+    data.update(extra_vars or {})
     return xr.Dataset(data, coords=coords, attrs=attrs)
 
 

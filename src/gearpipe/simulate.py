@@ -155,10 +155,9 @@ def run(cfg: DictConfig | Mapping[str, Any],
     }
     if initial_state is not None:
         extra["initial_state"] = "given by the caller (initial_state of simulate.run)"
-    ds = dataset.build(times, states, forces, config, to_yaml(config), d, extra)
     # static equilibrium, rigid-body mode and component: what consumers would recompute
     scales = coordinate_scales(q0, p)
-    more: dict[str, Any] = {}  # added in one merge (each ds[name] = ... copies the Dataset)
+    more: dict[str, Any] = {}
     for i, name in enumerate(K.COORDS):
         unit = "rad" if name.startswith("theta") else "m"
         more[f"{name}_static"] = ((), float(q0[i]), {
@@ -173,7 +172,7 @@ def run(cfg: DictConfig | Mapping[str, Any],
     more["theta_rigid"] = ("time", states[:, : K.NDOF] @ w * u[K.I_TH2], {
         "units": "rad", "long_name": "torsional rigid-body component of the configuration "
         "(u^T M q / u^T M u, as an angle of the driven gear)"})  # fmt: skip
-    ds = ds.assign(more)
+    ds = dataset.build(times, states, forces, config, to_yaml(config), d, extra, more)
     log.debug("integrated %d steps in %.3f s", grid.n_steps, elapsed)
     return ds
 

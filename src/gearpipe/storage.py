@@ -30,12 +30,14 @@ either kind.
 from __future__ import annotations
 
 import os
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import xarray as xr
 
 from .coordinates import COORDS
+
+if TYPE_CHECKING:  # imported where used: the Snakefile reads KINDS at every start
+    import xarray as xr
 
 #: the storage kinds (``sweep.store``)
 KINDS = ("full", "summary")
@@ -94,6 +96,8 @@ def summary(run: xr.Dataset) -> xr.Dataset:
                            "mean and peak-to-peak of each coordinate over the kept window; the "
                            "time series is not kept")
     attrs["kept_window_s"] = [float(run.time.values[0]), float(run.time.values[-1])]
+    import xarray as xr
+
     return xr.Dataset(data, coords=coords, attrs=attrs)
 
 
@@ -166,6 +170,8 @@ def stack(summaries: list[xr.Dataset], ids: list[str]) -> xr.Dataset:
         data[key] = _attr_variable(key, values)
     data["config"][2]["long_name"] = "resolved configuration of each point (YAML)"
     common["points"] = len(ids)
+    import xarray as xr
+
     return xr.Dataset(data, coords=coords, attrs=common)
 
 

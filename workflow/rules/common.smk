@@ -64,8 +64,17 @@ try:
         raise ValueError(f"threads={THREADS}: not a positive integer")
 except (ValueError, TypeError) as e:
     sys.exit(f"gearpipe: error: {e}")
-#: the chunk of each point: (experiment, point) -> the point ids of its chunk
-CHUNK_OF = {(e, p): ids for e, cs in CHUNKS.items() for ids in cs for p in ids}
+#: the single runs of the figures and the report (one point each, full storage), chunked
+#: together as a sweep's points are: one process for the paper's four runs (D15)
+SHARED_SINGLES = [e for e in SINGLE if STORE[e] == "full"]
+#: the chunks of runs, a simulate job and a spectrum job each: (experiment or "singles",
+#: label) -> its (experiment, point) pairs; a sweep's own chunks, then the single runs'
+RUN_CHUNKS = {(e, batch.label(ids)): [(e, p) for p in ids]
+              for e in EXPERIMENTS if e not in SHARED_SINGLES for ids in CHUNKS[e]}
+RUN_CHUNKS |= {("singles", batch.label(es)): [(e, p) for e in es for p in POINTS[e]]
+               for es in batch.chunks(SHARED_SINGLES, CHUNK_SIZE)}
+#: the chunk of each point: (experiment, point) -> the (experiment, point) pairs of its chunk
+CHUNK_OF = {pair: pairs for pairs in RUN_CHUNKS.values() for pair in pairs}
 FIGURES = {f.name: f for f in gearpipe.figures.FIGURES}
 #: the sections of "Beyond the paper" (conf/validation/beyond.yaml; rule beyond, the gallery)
 BEYOND = gearpipe.beyond.load(gearpipe.beyond.REGISTRY)
@@ -158,7 +167,7 @@ def consumers(path):
     kind, exp = (*Path(path).parts, "", "")[1:3]
     chunk = CHUNK_OF.get((exp, Path(path).stem), [])
     full = STORE.get(exp) == "full"
-    out = [spectrum_path(exp, p) for p in chunk] if kind == "runs" and full else []
+    out = [spectrum_path(e, p) for e, p in chunk] if kind == "runs" and full else []
     out += [waterfall_path(exp)] if kind == "spectra" and exp in ALL_SWEEPS else []
     for name in FIGURES:
         if path in figure_inputs(SimpleNamespace(figure=name)).values():

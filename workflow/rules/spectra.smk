@@ -4,33 +4,31 @@
 # its simulate chunks (a temporary waterfall per chunk, merged into the sweep's).
 
 
-for _exp, _chunks in CHUNKS.items():
-    if STORE[_exp] == "summary":
+for (_group, _label), _pairs in RUN_CHUNKS.items():
+    if STORE[_pairs[0][0]] == "summary":
         continue
-    for _ids in _chunks:
-        _label = batch.label(_ids)
 
-        rule:
-            # One-sided amplitude spectra of the 16 coordinates over each run's kept window.
-            name:
-                f"spectrum_{_exp}_{_label}"
-            group:
-                f"chunk_{_exp}_{_label}"  # one SLURM job with its spectra (profiles/slurm)
-            input:
-                runs=[run_path(_exp, p) for p in _ids],
-                code=SPECTRUM_CODE,
-            output:
-                [spectrum_path(_exp, p) for p in _ids],
-            params:
-                settings=SPECTRUM_SETTINGS,
-                version=VERSION,
-            priority: 1000 + len(_ids)
-            log:
-                f"results/logs/spectrum/{_exp}/{_label}.log",
-            benchmark:
-                f"results/benchmarks/spectrum/{_exp}/{_label}.tsv"
-            script:
-                "../scripts/spectrum.py"
+    rule:
+        # One-sided amplitude spectra of the 16 coordinates over each run's kept window.
+        name:
+            f"spectrum_{_group}_{_label}"
+        group:
+            f"chunk_{_group}_{_label}"  # one SLURM job with its runs (profiles/slurm)
+        input:
+            runs=[run_path(e, p) for e, p in _pairs],
+            code=SPECTRUM_CODE,
+        output:
+            [spectrum_path(e, p) for e, p in _pairs],
+        params:
+            settings=SPECTRUM_SETTINGS,
+            version=VERSION,
+        priority: 1000 + len(_pairs)
+        log:
+            f"results/logs/spectrum/{_group}/{_label}.log",
+        benchmark:
+            f"results/benchmarks/spectrum/{_group}/{_label}.tsv"
+        script:
+            "../scripts/spectrum.py"
 
 
 rule waterfall:

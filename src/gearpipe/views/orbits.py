@@ -12,13 +12,14 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-import xarray as xr
 import yaml
-from matplotlib.figure import Figure
 
-from ..figures import style
+if TYPE_CHECKING:  # imported where used: the Snakefile reads CASES at every start
+    import xarray as xr
+    from matplotlib.figure import Figure
 
 #: the cases: name -> (experiment, what it is)
 CASES = {
@@ -36,6 +37,8 @@ UM, MMS = 1e6, 1e3
 def sections(run: xr.Dataset, transient: float, n: int) -> xr.Dataset:
     """``n`` Poincare sections of every coordinate and rate of the configuration of ``run``
     (its ``config`` attribute) after ``transient`` s, classified on x1, y1, y2."""
+    import xarray as xr
+
     from .. import bifurcation, classify
 
     cfg = yaml.safe_load(run.attrs["config"])
@@ -65,6 +68,10 @@ def _centre(x: np.ndarray) -> np.ndarray:
 
 def draw(run: xr.Dataset, sec: xr.Dataset, title: str) -> Figure:
     """Orbits (um) and phase portraits (um, mm/s) of ``run`` with the points of ``sec``."""
+    from matplotlib.figure import Figure
+
+    from ..figures import style
+
     fig = Figure(figsize=(style.WIDTH, 4.9))
     axes = fig.subplots(2, 3)
     mean = {c: float(run[c].mean()) for b in BODIES + BEARINGS for c in b[:2]}
@@ -106,6 +113,7 @@ def orbit_files(run_path: str | Path, case: str, output_nc: str | Path,
     transient and the number of sections of ``conf/dynamics/orbits.yaml``."""
     from .. import __version__, dataset
     from ..config import CONF_DIR
+    from ..figures import style
 
     conf = yaml.safe_load((CONF_DIR / "dynamics" / "orbits.yaml").read_text())
     transient, n = float(conf["transient"]), int(conf["sections"])
