@@ -117,9 +117,9 @@ MODULES: dict[str, tuple[list[str], list[str] | None]] = {
     # not through test_mesh.py's long option runs
     "dataset": (["tests/test_dataset_build.py", "tests/test_dataset.py",
                  "tests/test_data_schema.py", "tests/test_integrity.py"], None),
-    "params": (["tests/test_config.py", "tests/test_oracles.py", "tests/test_equilibrium.py",
-                "tests/test_offdefault.py", "tests/test_checks.py", "tests/test_mesh.py",
-                "tests/test_driver.py"], None),
+    "params": (["tests/test_params.py", "tests/test_config.py", "tests/test_oracles.py",
+                "tests/test_equilibrium.py", "tests/test_offdefault.py", "tests/test_checks.py",
+                "tests/test_mesh.py", "tests/test_driver.py"], None),
     # kernel mutants run with the JIT off (--jit auto): only tests that stay fast in Python
     "kernel": (["tests/test_rk4_steps.py", "tests/test_kernel.py", "tests/test_bearing.py",
                 "tests/test_oracles.py", "tests/test_lagrangian.py",

@@ -55,9 +55,9 @@ class Derived:
     #   (N/m); km when model.mesh.tvms = none
     km_double: float  # rectangular TVMS: double-contact stiffness r km_single (N/m); km when
     #   model.mesh.tvms = none
-    ramp_gain: float = 0.0  # run-up: n1_end/n1 - 1 (-); 0: constant speed
-    ramp_start: float = 0.0  # run-up: start of the speed ramp (s)
-    ramp_duration: float = 0.0  # run-up: length of the speed ramp (s); 0: constant speed
+    ramp_gain: float  # run-up: n1_end/n1 - 1 (-); 0: constant speed
+    ramp_start: float  # run-up: start of the speed ramp (s)
+    ramp_duration: float  # run-up: length of the speed ramp (s); 0: constant speed
 
     def as_dict(self) -> dict[str, float]:
         return asdict(self)
