@@ -423,6 +423,8 @@ def test_trend_reads_each_points_own_line(tmp_path: Path) -> None:
     np.testing.assert_array_equal(got, y)  # not the background at the first point's 40 Hz
     _, got2 = V.sweep_line(w, "x1", "2*f3")  # no line at twice f3: background
     np.testing.assert_array_equal(got2, np.full(5, 1e-3))
+    # the same waterfall stored frequency-first: the same line at each point
+    np.testing.assert_array_equal(V.sweep_line(w.transpose("frequency", ...), "x1", "f3")[1], y)
 
 
 @pytest.mark.parametrize(("at", "tol", "expected"), [

@@ -159,3 +159,20 @@ def test_a_peak_exactly_at_the_line_tolerance_is_named() -> None:
     assert min(abs(v - at) for v in others) > 2 * L.line_tolerance(freq, at)
     assert L.name_of(at, BASE, freq) == "f1"
     assert L.name_of(np.nextafter(at, np.inf), BASE, freq) is None
+
+
+
+def test_frequencies_of_one_point_of_a_sweep() -> None:
+    """f1..fm of point i of a waterfall: its variables at i along the sweep axis (and at
+    the given index of any other dim); an axis they lack is an error, as in xarray's isel."""
+    n1 = np.array([300.0, 500.0, 700.0])
+    w = xr.Dataset({f: (("n1",), n1 * (k + 1)) for k, f in enumerate(L.BASE)},
+                   coords={"n1": n1})
+    for i in range(3):
+        assert L.frequencies(w, {"n1": i}) == {f: n1[i] * (k + 1) for k, f in enumerate(L.BASE)}
+    w2 = w.assign({f: (("copy", "n1"), np.stack([w[f].values, -w[f].values])) for f in L.BASE})
+    assert L.frequencies(w2, {"n1": 2, "copy": 1})["f2"] == -1400.0
+    with pytest.raises(TypeError):  # two values, not one frequency
+        L.frequencies(w2, {"n1": 2})
+    with pytest.raises(ValueError, match="no dims"):
+        L.frequencies(w, {"rho1": 0})

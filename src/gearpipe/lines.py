@@ -34,9 +34,15 @@ def from_attrs(attrs: Mapping[str, object]) -> dict[str, float]:
 def frequencies(ds: object, index: Mapping[str, int] | None = None) -> dict[str, float]:
     """f1 .. fm (Hz) of a run or spectrum (its attributes) or, with ``index`` (the sweep
     axis -> point), of one point of a waterfall (its variables ``f1 .. fm``)."""
-    if index is not None:
-        return {f: float(ds[f].isel(index)) for f in BASE}  # type: ignore[index]
-    return from_attrs(ds.attrs)  # type: ignore[attr-defined]
+    if index is None:
+        return from_attrs(ds.attrs)  # type: ignore[attr-defined]
+    out = {}
+    for f in BASE:  # numpy indexing of the Variable: a report asks this for every point
+        v = ds.variables[f]  # type: ignore[attr-defined]
+        if not set(index) <= set(v.dims):
+            raise ValueError(f"{f}: no dims {sorted(set(index) - set(v.dims))}")
+        out[f] = float(v.values[tuple(index.get(d, slice(None)) for d in v.dims)])
+    return out
 
 
 def candidates(base: Mapping[str, float]) -> dict[str, float]:

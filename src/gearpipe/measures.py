@@ -68,10 +68,11 @@ def sweep_line(w: xr.Dataset, signal: str, expr: str) -> tuple[np.ndarray, np.nd
     axis = str(w.attrs.get("sweep_axis", next(iter(w[signal].dims))))
     vals = w[axis].values
     freq = w.frequency.values
+    rows = w[signal].transpose(axis, ...).values  # one spectrum per point
     out = np.empty(vals.size)
     for i in range(vals.size):
         f0 = frequency(expr, derived_frequencies(w, {axis: i}))
-        out[i] = line_amplitude(freq, w[signal].isel({axis: i}).values, f0)[0]
+        out[i] = line_amplitude(freq, rows[i], f0)[0]
     return vals, out
 
 
