@@ -1,5 +1,6 @@
-"""Rules simulate_<experiment>_<chunk>: the points of a chunk in one process (gearpipe.batch);
-for a summary experiment (sweep.store: summary) also their spectra."""
+"""Rules simulate_<experiment>_<chunk> (and simulate_singles_<first>_<last>, the single runs):
+the points of a chunk in one process (gearpipe.batch); for a summary experiment
+(sweep.store: summary) also their spectra."""
 from gearpipe import batch, pipeline
 
 pipeline.start_log(snakemake.log[0])  # noqa: F821 - injected by Snakemake

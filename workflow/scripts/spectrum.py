@@ -1,5 +1,5 @@
-"""Rules spectrum_<experiment>_<chunk>: amplitude spectra of a chunk's runs in one process
-(a damaged run ends the job in one line)."""
+"""Rules spectrum_<experiment>_<chunk> (and spectrum_singles_<first>_<last>): amplitude
+spectra of a chunk's runs in one process (a damaged run ends the job in one line)."""
 from gearpipe import batch, integrity, pipeline
 
 pipeline.start_log(snakemake.log[0])  # noqa: F821 - injected by Snakemake
