@@ -407,9 +407,14 @@ def summary() -> None:
         # suspicious: killed, but slower than mutmut's time limit (a loaded machine)
         score = (c["killed"] + c["timeout"] + c["suspicious"]) / tested if tested else \
             float("nan")
+        rechecked = ""
+        if "rechecked" in r:  # the survivors tried again on the whole list (--recheck)
+            tried = r["rechecked"]["mutants"]
+            rechecked = (f"  (--recheck: {sum(x['killed'] for x in tried)} of {len(tried)} "
+                         "survivors killed by the whole list)")
         print(f"{r['module']:<12} {r['total']:>5} {c['untested']:>8} {c['killed']:>6} "
               f"{c['survived']:>8} {c['timeout']:>7} {c['suspicious']:>10} {score:>6.1%} "
-              f"{r['wall_s']:>8}  {' '.join(r.get('options', []))}")
+              f"{r['wall_s']:>8}  {' '.join(r.get('options', []))}{rechecked}")
 
 
 def main() -> None:
