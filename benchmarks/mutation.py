@@ -363,6 +363,11 @@ def recheck(module: str, jit: bool) -> dict[str, object]:
     return rec
 
 
+def _option(extra: list[str] | None, name: str) -> str | None:
+    """The value of ``--name=value`` among the worker's options ``extra``, or None."""
+    return next((x.split("=", 1)[1] for x in extra or [] if x.startswith(f"--{name}=")), None)
+
+
 def run_module(module: str, jit: bool, all_types: bool, extra: list[str] | None = None
                ) -> dict[str, object]:
     with tempfile.TemporaryDirectory(prefix=f"mutation-{module}-") as tmp:
@@ -381,15 +386,13 @@ def run_module(module: str, jit: bool, all_types: bool, extra: list[str] | None 
         cache = work / ".mutmut-cache"
         res = results(cache)
         source = (ROOT / SRC / f"{module}.py").read_text()
-        types = applied_types(module, all_types, next(
-            (x.split("=", 1)[1] for x in extra or [] if x.startswith("--types=")), None))
+        types = applied_types(module, all_types, _option(extra, "types"))
         for b in res["not_killed"]:  # type: ignore[attr-defined]
             b["diff"] = mutant_diff(source, b["source"], b["index"], b["line"] - 1, types)
             b["source"] = b["source"].strip()
         shutil.copy2(cache, OUT / f"{module}.cache")
     res.update({"module": module, "jit": jit, "wall_s": round(wall, 1), "exit": rc,
-                "tests": next((x.split("=", 1)[1].split(",") for x in extra or []
-                               if x.startswith("--tests=")), MODULES[module][0]),
+                "tests": (_option(extra, "tests") or ",".join(MODULES[module][0])).split(","),
                 "scope": MODULES[module][1],
                 "skipped_types": None if all_types else SKIP_TYPES.get(module),
                 "options": extra or []})

@@ -77,6 +77,8 @@ def statistics(run: xr.Dataset) -> dict[str, tuple[tuple[()], float, dict[str, s
 def summary(run: xr.Dataset) -> xr.Dataset:
     """The summary of a full run (see the module docstring): Poincare section, statistics,
     fields without time, scalar coordinates and attributes; no ``time`` dimension."""
+    import xarray as xr
+
     from . import poincare
 
     sec = poincare.sample(run)
@@ -96,8 +98,6 @@ def summary(run: xr.Dataset) -> xr.Dataset:
                            "mean and peak-to-peak of each coordinate over the kept window; the "
                            "time series is not kept")
     attrs["kept_window_s"] = [float(run.time.values[0]), float(run.time.values[-1])]
-    import xarray as xr
-
     return xr.Dataset(data, coords=coords, attrs=attrs)
 
 
@@ -123,6 +123,8 @@ def stack(summaries: list[xr.Dataset], ids: list[str]) -> xr.Dataset:
     """The summaries of a chunk's points (:func:`summary`, point ``ids[i]`` the i-th) in one
     Dataset along dim ``point`` (see the module docstring), stacked with numpy (xarray's
     concat of a hundred Datasets costs 6 ms a point)."""
+    import xarray as xr
+
     if len(summaries) != len(ids) or not ids:
         raise ValueError("stack: one point id per summary, at least one")
     first = summaries[0]
@@ -170,8 +172,6 @@ def stack(summaries: list[xr.Dataset], ids: list[str]) -> xr.Dataset:
         data[key] = _attr_variable(key, values)
     data["config"][2]["long_name"] = "resolved configuration of each point (YAML)"
     common["points"] = len(ids)
-    import xarray as xr
-
     return xr.Dataset(data, coords=coords, attrs=common)
 
 

@@ -26,7 +26,7 @@ rule warm_numba:
 
 for (_group, _label), _pairs in RUN_CHUNKS.items():
     _exp = _pairs[0][0]  # a summary chunk's, or the first run's
-    _summary = STORE[_exp] == "summary"  # then all its points are of _exp
+    _summary = STORE[_exp] == "summary"  # then all its points are of _exp, labelled _label
     _ids = [p for _, p in _pairs]
 
     rule:
@@ -42,11 +42,9 @@ for (_group, _label), _pairs in RUN_CHUNKS.items():
             code=SUMMARY_CODE if _summary else RUN_CODE,
         output:
             # a summary chunk: one file of its points, and its spectra's waterfall
-            runs=[run_path(_exp, batch.label(_ids))] if _summary
-            else [run_path(e, p) for e, p in _pairs],
-            spectra=[temp(spectrum_path(_exp, batch.label(_ids)))] if _summary else [],
-            sidecars=[temp(spectrum_path(_exp, batch.label(_ids)) + ".sha256")]
-            if _summary else [],
+            runs=[run_path(_exp, _label)] if _summary else [run_path(e, p) for e, p in _pairs],
+            spectra=[temp(spectrum_path(_exp, _label))] if _summary else [],
+            sidecars=[temp(spectrum_path(_exp, _label) + ".sha256")] if _summary else [],
         params:
             # a function: written out only for the chunks of the jobs planned (the
             # on-request sweep's 1001 points are not, in `figures`)
