@@ -14,7 +14,7 @@ import xarray as xr
 from scipy.signal import find_peaks, peak_prominences
 
 from gearpipe import ncread as data
-from gearpipe.figures import Inputs, peaks, render
+from gearpipe.figures import Inputs, mathcache, peaks, render
 
 RNG = np.random.default_rng(7)
 
@@ -147,3 +147,81 @@ def test_new_path_draws_the_same_files(name: str, files: dict[str, Path], tmp_pa
     for a, b in zip(old, new, strict=True):
         assert a.stat().st_size > 10_000
         assert a.read_bytes() == b.read_bytes(), f"{name}: {b.suffix} differs"
+
+
+def test_the_shared_mathtext_cache_fits_the_locked_matplotlib() -> None:
+    """If a matplotlib upgrade changes the method it replaces, this says so (the figures
+    would still be drawn, through matplotlib's slower per-renderer caches)."""
+    from matplotlib.mathtext import MathTextParser
+
+    from gearpipe.figures import style  # noqa: F401  (every figure imports it)
+
+    assert mathcache.supported()
+    assert MathTextParser._parse_cached is mathcache._parse_cached  # installed by style
+
+
+@pytest.mark.slow
+def test_the_shared_mathtext_cache_draws_the_same_files_parsing_each_label_once(
+        files: dict[str, Path], tmp_path: Path,
+        monkeypatch: pytest.MonkeyPatch) -> None:  # fmt: skip
+    from matplotlib.mathtext import MathTextParser
+
+    from gearpipe.figures import style  # noqa: F401  (installs the shared cache)
+
+    inputs = Inputs(runs={"fig04": files["run"]}, spectra={"fig04": files["spectrum"]})
+    parsed: list[tuple[object, ...]] = []
+    parse = mathcache._PARSE
+    assert parse is not None
+
+    def counting(self: MathTextParser, *key: object) -> object:
+        parsed.append((self._output_type, *key))
+        return parse(self, *key)
+
+    mathcache._layout.cache_clear()
+    monkeypatch.setattr(mathcache, "_PARSE", counting)
+    shared = [tmp_path / "shared.png", tmp_path / "shared.pdf"]
+    render("fig04_lateral_base", inputs, shared)
+    assert len(parsed) > 100  # tick, axis and peak labels at three dpi
+    assert len(set(parsed)) == len(parsed)  # none parsed twice
+    assert {k[2] for k in parsed} == {72, 100, 200}  # PDF, layout, PNG dpi
+    with monkeypatch.context() as m:
+        m.setattr(MathTextParser, "_parse_cached", mathcache.ORIGINAL)  # matplotlib's own
+        own = [tmp_path / "own.png", tmp_path / "own.pdf"]
+        render("fig04_lateral_base", inputs, own)
+    for a, b in zip(own, shared, strict=True):
+        assert a.read_bytes() == b.read_bytes(), f"{b.suffix} differs"
+
+
+_ALONE = r"""
+import json, sys
+from gearpipe import pipeline
+names, inputs, outputs = json.loads(sys.argv[1])
+pipeline.figure_job(names, inputs, {}, outputs)
+"""
+
+
+@pytest.mark.slow
+def test_a_figure_drawn_after_its_partner_is_the_figure_drawn_alone(
+        files: dict[str, Path], tmp_path: Path) -> None:  # fmt: skip
+    """A figure job draws its figures one after another in one process (caches, rcParams
+    and matplotlib's state carried over): each file is the one a process of its own draws."""
+    import json
+    import os
+    import subprocess
+    import sys
+
+    inputs = {"run_fig04": str(files["run"]), "spectrum_fig04": str(files["spectrum"])}
+    names = ["fig04_lateral_base", "fig05_torsional_base"]
+
+    def job(names: list[str], tag: str) -> list[bytes]:
+        outs = [[str(tmp_path / f"{tag}_{n}.{e}") for e in ("png", "pdf")] for n in names]
+        r = subprocess.run([sys.executable, "-c", _ALONE, json.dumps([names, inputs, outs])],
+                           capture_output=True, text=True, timeout=300,
+                           env={**os.environ, "PYTHONHASHSEED": "random"})  # fmt: skip
+        assert r.returncode == 0, r.stderr[-3000:]
+        return [Path(p).read_bytes() for o in outs for p in o]
+
+    together = job(names, "together")
+    alone = job(names[1:], "alone")
+    assert together[2:] == alone  # Figure 5's PNG and PDF
+    assert together[0] != together[2]

@@ -10,7 +10,7 @@ import xarray as xr
 
 from gearpipe import experiments as E
 from gearpipe import simulate, spectra
-from gearpipe.figures import FIGURES, Inputs, render
+from gearpipe.figures import BY_NAME, FIGURES, FigureSpec, Inputs, jobs, render
 from gearpipe.figures import peaks as P
 
 SHORT = ["solver.t_end=0.3", "solver.t_keep=0.2"]  # a 0.1 s kept window: 10 Hz resolution
@@ -57,6 +57,34 @@ DATA_FIGURES = [f.name for f in FIGURES if not f.model]
 
 def test_registry_lists_figures_4_to_12() -> None:
     assert {int(n[3:5]) for n in DATA_FIGURES} == set(range(4, 13))
+
+
+def test_the_figures_that_read_the_same_files_are_one_job() -> None:
+    """Figures 4 and 5 (one run), each 3D spectrum and its map (one waterfall), the three
+    schematics (the model): 15 figures, 7 jobs, every figure in exactly one, in order."""
+    got = jobs()
+    assert got == {
+        "fig01_03": ("fig01_physical_model", "fig02_dynamic_model", "fig03_rolling_bearing"),
+        "fig04_05": ("fig04_lateral_base", "fig05_torsional_base"),
+        "fig06_07": ("fig06_lateral_700rpm", "fig07_torsional_700rpm"),
+        "fig08": ("fig08_speed_spectra", "fig08_speed_spectra_map"),
+        "fig09_10": ("fig09_lateral_eccentricity", "fig10_torsional_eccentricity"),
+        "fig11": ("fig11_eccentricity_spectra", "fig11_eccentricity_spectra_map"),
+        "fig12": ("fig12_clearance_spectra", "fig12_clearance_spectra_map"),
+    }
+    assert [n for names in got.values() for n in names] == [f.name for f in FIGURES]
+    inputs = {label: {(BY_NAME[n].runs, BY_NAME[n].waterfalls, BY_NAME[n].model) for n in names}
+              for label, names in got.items()}  # fmt: skip
+    assert all(len(v) == 1 for v in inputs.values())  # one set of files per job
+    assert len({next(iter(v)) for v in inputs.values()}) == len(got)  # a set per job
+
+
+def test_a_figure_reading_other_files_gets_a_job_of_its_own() -> None:
+    extra = FigureSpec("fig13_other", "A figure of one more run.", runs=("fig13",))
+    late = FigureSpec("fig14_late", "A figure of Figure 4's run.", runs=("fig04",))
+    got = jobs((*FIGURES, extra, late))
+    assert got["fig13"] == ("fig13_other",)
+    assert got["fig04_14"] == ("fig04_lateral_base", "fig05_torsional_base", "fig14_late")
 
 
 @pytest.mark.slow

@@ -139,9 +139,11 @@ def test_slurm_plan_asks_cpus_by_threads(tmp_path: Path) -> None:
     from snakemake_executor_plugin_slurm_jobstep import get_cpu_setting
 
     jobs = _dry_run_jobs("--configfile", str(TINY), "--", "figures", cwd=tmp_path)
-    # the chunk rules are named simulate_<experiment>_<chunk>, spectrum_<experiment>_<chunk>
-    rules = {j["rule"].split("_")[0] if j["rule"].startswith(("simulate_", "spectrum_"))
-             else j["rule"] for j in jobs}
+    # the chunk rules are named simulate_<experiment>_<chunk>, spectrum_<experiment>_<chunk>,
+    # the figure jobs figure_<label>
+    rules = {j["rule"].split("_")[0]
+             if j["rule"].startswith(("simulate_", "spectrum_", "figure_")) else j["rule"]
+             for j in jobs}
     assert (LOCAL_RULES - {"gallery"}) | REMOTE_RULES <= rules, rules
     profile = yaml.safe_load((SLURM / "config.yaml").read_text())
     assert not LOCAL_RULES & set(profile.get("groups", {}))

@@ -33,7 +33,7 @@ RULE_FUNCTIONS = {
     "table1": "gearpipe.pipeline.table1_files",
     "report": "gearpipe.report.report_files",
     "gallery": "gearpipe.pipeline.gallery_files",
-    "figure": "gearpipe.pipeline.figure_files",
+    "figure": "gearpipe.pipeline.figure_job",  # rules figure_<label>
     "mesh_run": "gearpipe.pipeline.mesh_run_file",
     "mesh_figures": "gearpipe.pipeline.mesh_figure_files",
     "mesh_map": "gearpipe.pipeline.impact_map_files",
@@ -107,8 +107,8 @@ for m in sorted(sys.modules, reverse=True):  # forget what the preparation impor
 name = sys.argv[1]
 if name == "table1_files":
     pipeline.table1_files(model, d / "t.md", d / "t.csv")
-elif name == "figure_files":
-    pipeline.figure_files("fig01_physical_model", {}, model, [d / "f.png"])
+elif name == "figure_job":
+    pipeline.figure_job(["fig01_physical_model"], {}, model, [[d / "f.png"]])
 elif name == "simulate_point":
     pipeline.simulate_point(cfg, d / "run.nc")
     pipeline.spectrum_file(d / "run.nc", {"window": "hann", "detrend": True}, d / "s.nc")
@@ -119,7 +119,7 @@ print(json.dumps(sorted(after | {"gearpipe.pipeline"})))
 
 @pytest.mark.parametrize(("func", "roots"), [
     ("table1_files", ["gearpipe.pipeline.table1_files"]),
-    ("figure_files", ["gearpipe.pipeline.figure_files", "gearpipe.figures.fig01_physical_model"]),
+    ("figure_job", ["gearpipe.pipeline.figure_job", "gearpipe.figures.fig01_physical_model"]),
     ("simulate_point", ["gearpipe.pipeline.simulate_point", "gearpipe.pipeline.spectrum_file"]),
 ])  # fmt: skip
 def test_modules_a_function_imports_when_it_runs_are_derived(func: str, roots: list[str]) -> None:
@@ -201,16 +201,17 @@ def test_every_rule_takes_its_derived_code_inputs(tmp_path: Path) -> None:
         if m is None:
             continue
         rule = re.sub(r"^(simulate|spectrum)_\w+_\d+_\d+$", r"\1", m.group(1))  # chunk rules
+        rule = re.sub(r"^figure_fig\d\d(_\d\d)?$", "figure", rule)  # figure jobs
         if rule not in RULE_FUNCTIONS:
             continue
         inputs = re.search(r"^\s+input: (.*)$", block, re.M)
         assert inputs is not None, block
         code = sorted(f for f in inputs.group(1).split(", ") if f.startswith(str(PKG)))
         roots = [RULE_FUNCTIONS[rule]]
-        if rule == "figure":
-            fig = re.search(r"wildcards: figure=(\w+)", block)
-            assert fig is not None
-            roots.append(f"gearpipe.figures.{fig.group(1)}")
+        if rule == "figure":  # and the modules of the job's figures, named by its outputs
+            names = re.findall(r"results/figures/(\w+)\.png", block)
+            assert names, block
+            roots += [f"gearpipe.figures.{n}" for n in names]
         assert code == P.code_inputs(*roots), rule
         seen.add(rule)
     assert seen == set(RULE_FUNCTIONS)

@@ -15,7 +15,8 @@ import xarray as xr
 
 from gearpipe import __version__, batch, integrity
 from gearpipe import experiments as E
-from gearpipe.figures import FIGURES
+from gearpipe import figures as F
+from gearpipe.figures import FIGURES, jobs
 
 ROOT = Path(__file__).resolve().parents[1]
 TINY = ROOT / "conf" / "pipeline" / "tiny.yaml"
@@ -40,11 +41,14 @@ def snakemake(*args: str, cwd: Path, timeout: float = 900, numba_cache: Path | N
 _NAMES = "|".join(E.names())
 CHUNK_RULE = re.compile(
     rf"^(simulate|spectrum)_(({_NAMES})_\d+_\d+|singles_({_NAMES})_({_NAMES}))$")
+#: the rules of the figure jobs (workflow/rules/figures.smk): figure_<label>, e.g. figure_fig04_05
+FIGURE_RULE = re.compile(r"^(figure)_fig\d\d(_\d\d)?$")
 
 
 def job_counts(out: str) -> dict[str, int]:
     """The 'Job stats' table of a dry run: rule -> number of jobs; the chunk rules
-    ``simulate_<experiment>_<first>_<last>`` count as ``simulate`` (``spectrum`` alike)."""
+    ``simulate_<experiment>_<first>_<last>`` count as ``simulate`` (``spectrum`` alike),
+    the figure jobs ``figure_<label>`` as ``figure``."""
     counts: dict[str, int] = {}
     m = re.search(r"Job stats:\n(.*?)\n\n", out, re.S)
     if m is None:
@@ -52,7 +56,7 @@ def job_counts(out: str) -> dict[str, int]:
     for line in m.group(1).splitlines()[2:]:
         parts = line.split()
         if len(parts) == 2 and parts[1].isdigit() and parts[0] != "total":
-            chunk = CHUNK_RULE.match(parts[0])
+            chunk = CHUNK_RULE.match(parts[0]) or FIGURE_RULE.match(parts[0])
             name = chunk.group(1) if chunk else parts[0]
             counts[name] = counts.get(name, 0) + int(parts[1])
     return counts
@@ -92,7 +96,9 @@ def test_dry_run_plans_every_output(tmp_path: Path) -> None:
     assert counts["simulate"] == counts["spectrum"] == n_chunks(sweeps) + 1 < n_points
     assert n_points >= 3 + 33 + 11 + 31
     assert counts["waterfall"] == len(sweeps)
-    assert counts["figure"] == len(FIGURES)
+    # the figures that read the same files are one job each: 15 figures in 7 jobs
+    assert counts["figure"] == len(jobs()) < len(FIGURES)
+    assert "figure_fig04_05" in r.stdout and "figure_fig08" in r.stdout
     assert counts["table1"] == 1 and counts["report"] == 1
     # the report's Campbell citations (docs/decisions.md D17): the two modal jobs, no runs
     assert counts["modal_modes"] == counts["modal_campbell"] == 1
@@ -102,7 +108,7 @@ def test_dry_run_plans_every_output(tmp_path: Path) -> None:
 def test_slurm_profile_plans_the_dag(tmp_path: Path) -> None:
     r = snakemake("--profile", str(ROOT / "profiles" / "slurm"), "-n", "figures", cwd=tmp_path)
     assert r.returncode == 0, r.stdout + r.stderr
-    assert job_counts(r.stdout)["figure"] == len(FIGURES)
+    assert job_counts(r.stdout)["figure"] == len(jobs())
 
 
 @pytest.fixture(scope="module")
@@ -165,7 +171,8 @@ def test_tiny_pipeline_end_to_end(tiny: Path) -> None:
     r = snakemake("-n", "figures", "--configfile", str(changed), cwd=tmp_path)
     assert r.returncode == 0, r.stdout + r.stderr
     counts = job_counts(r.stdout)
-    clearance_figs = sum(1 for f in FIGURES if "clearance" in f.waterfalls)
+    clearance_figs = sum(1 for names in jobs().values()  # the jobs of its figures
+                         if any("clearance" in F.BY_NAME[n].waterfalls for n in names))
     expected = {"simulate": 1, "spectrum": 1, "waterfall": 1, "figure": clearance_figs,
                 "report": 1, "figures": 1}
     assert counts == expected, counts

@@ -92,6 +92,16 @@ def figure_files(name: str, named_inputs: Mapping[str, PathLike], model: Mapping
     render(name, inputs, list(outputs))
 
 
+def figure_job(names: Sequence[str], named_inputs: Mapping[str, PathLike],
+               model: Mapping[str, Any], outputs: Sequence[Sequence[PathLike]]) -> None:
+    """The figures of one job (:func:`gearpipe.figures.jobs`: those that read the same
+    inputs), each to its own ``outputs`` (PNG and PDF), one after another in this process."""
+    if len(names) != len(outputs):
+        raise ValueError("figure_job: one list of outputs per figure")
+    for name, paths in zip(names, outputs, strict=True):
+        figure_files(name, named_inputs, model, paths)
+
+
 def table1_files(model: Mapping[str, Any], md: PathLike, csv: PathLike) -> None:
     """Table 1 of the paper from the resolved model."""
     from . import table1

@@ -4,7 +4,6 @@
 import os
 import sys
 from pathlib import Path
-from types import SimpleNamespace
 
 import gearpipe
 import gearpipe.beyond
@@ -76,6 +75,8 @@ RUN_CHUNKS |= {("singles", batch.label(es)): [(e, p) for e in es for p in POINTS
 #: the chunk of each point: (experiment, point) -> the (experiment, point) pairs of its chunk
 CHUNK_OF = {pair: pairs for pairs in RUN_CHUNKS.values() for pair in pairs}
 FIGURES = {f.name: f for f in gearpipe.figures.FIGURES}
+#: the figures drawn together, one job each (those reading the same files): label -> names
+FIGURE_JOBS = gearpipe.figures.jobs()
 #: the sections of "Beyond the paper" (conf/validation/beyond.yaml; rule beyond, the gallery)
 BEYOND = gearpipe.beyond.load(gearpipe.beyond.REGISTRY)
 # the gallery previews them too unless --config gallery_beyond=false (conf/pipeline/tiny.yaml:
@@ -90,7 +91,6 @@ wildcard_constraints:
     experiment="|".join(EXPERIMENTS),
     sweep="|".join(ALL_SWEEPS) or "(?!)",
     point=r"\d\d\d+",
-    figure="|".join(FIGURES),
 
 
 def run_path(experiment, point):
@@ -134,21 +134,27 @@ def base_model():
     return experiments.config(experiments.points("fig04", OVERRIDES)[0])["model"]
 
 
-def figure_inputs(wildcards):
-    """Named inputs of one figure: run_<exp>, spectrum_<exp>, waterfall_<sweep>, code."""
-    spec = FIGURES[wildcards.figure]
+def figure_inputs(names):
+    """Named inputs of the figures ``names`` (one job, FIGURE_JOBS: they read the same
+    files): run_<exp>, spectrum_<exp>, waterfall_<sweep>, code."""
     named = {}
-    for e in spec.runs:
-        named[f"run_{e}"] = single_run(e)
-        named[f"spectrum_{e}"] = single_spectrum(e)
-    for s in spec.waterfalls:
-        named[f"waterfall_{s}"] = waterfall_path(s)
-    named["code"] = code_inputs("gearpipe.pipeline.figure_files",
-                                f"gearpipe.figures.{wildcards.figure}")
+    for spec in (FIGURES[n] for n in names):
+        for e in spec.runs:
+            named[f"run_{e}"] = single_run(e)
+            named[f"spectrum_{e}"] = single_spectrum(e)
+        for s in spec.waterfalls:
+            named[f"waterfall_{s}"] = waterfall_path(s)
+    named["code"] = code_inputs("gearpipe.pipeline.figure_job",
+                                *(f"gearpipe.figures.{n}" for n in names))
     return named
 
 
-FIGURE_FILES = [f"results/figures/{name}.{ext}" for name in FIGURES for ext in ("png", "pdf")]
+def figure_files(names):
+    """The PNG and PDF of each of the figures ``names``."""
+    return [f"results/figures/{n}.{ext}" for n in names for ext in ("png", "pdf")]
+
+
+FIGURE_FILES = figure_files(FIGURES)
 TABLE_FILES = ["results/tables/table1.md", "results/tables/table1.csv"]
 REPORT_FILES = ["results/report.md", "results/report.html"]
 #: the outputs of the `dynamics` target; each rule file of an analysis beyond the paper
@@ -169,9 +175,9 @@ def consumers(path):
     full = STORE.get(exp) == "full"
     out = [spectrum_path(e, p) for e, p in chunk] if kind == "runs" and full else []
     out += [waterfall_path(exp)] if kind == "spectra" and exp in ALL_SWEEPS else []
-    for name in FIGURES:
-        if path in figure_inputs(SimpleNamespace(figure=name)).values():
-            out += [f"results/figures/{name}.{ext}" for ext in ("png", "pdf")]
+    for names in FIGURE_JOBS.values():
+        if path in figure_inputs(names).values():
+            out += figure_files(names)
     return out + (REPORT_FILES if path in REPORT_INPUTS else [])
 
 

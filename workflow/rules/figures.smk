@@ -1,25 +1,32 @@
 # The paper's figures, Table 1, and the small previews of docs/gallery/.
 
 
-rule figure:
-    """One figure of gearpipe.figures.FIGURES as PNG (200 dpi) and PDF."""
-    input:
-        unpack(figure_inputs),
-    output:
-        png="results/figures/{figure}.png",
-        pdf="results/figures/{figure}.pdf",
-    params:
-        model=lambda w: base_model() if FIGURES[w.figure].model else {},
-        version=VERSION,
-    # as soon as its inputs are there, after the runs and spectra of the longest chains
-    # (1000 + points): the end of the workflow waits for no figure drawn late
-    priority: 1000
-    log:
-        "results/logs/figures/{figure}.log",
-    benchmark:
-        "results/benchmarks/figures/{figure}.tsv"
-    script:
-        "../scripts/figure.py"
+for _label, _names in FIGURE_JOBS.items():
+
+    rule:
+        # The figures of gearpipe.figures.FIGURES that read the same files (FIGURE_JOBS:
+        # Figures 4 and 5, a 3D spectrum and its map, the schematics) as PNG (200 dpi) and
+        # PDF, in one process: editing one figure's module redraws its partners too
+        name:
+            f"figure_{_label}"
+        input:
+            **figure_inputs(_names),
+        output:
+            figure_files(_names),
+        params:
+            names=list(_names),
+            model=lambda w, _names=_names: (base_model() if any(FIGURES[n].model for n in _names)
+                                            else {}),
+            version=VERSION,
+        # as soon as its inputs are there, after the runs and spectra of the longest chains
+        # (1000 + points): the end of the workflow waits for no figure drawn late
+        priority: 1000
+        log:
+            f"results/logs/figures/{_label}.log",
+        benchmark:
+            f"results/benchmarks/figures/{_label}.tsv"
+        script:
+            "../scripts/figure.py"
 
 
 rule table1:
@@ -34,6 +41,8 @@ rule table1:
         version=VERSION,
     log:
         "results/logs/table1.log",
+    benchmark:
+        "results/benchmarks/table1.tsv"
     script:
         "../scripts/table1.py"
 

@@ -21,9 +21,11 @@ rule modal_modes:
     params:
         model=lambda w: base_model(),
         version=VERSION,
-    priority: 1000  # the report waits for it (see rule figure)
+    priority: 1000  # the report waits for it (see the figure rules)
     log:
         "results/logs/modal/modes.log",
+    benchmark:
+        "results/benchmarks/modal/modes.tsv"
     script:
         "../scripts/modal_modes.py"
 
@@ -39,9 +41,11 @@ rule modal_campbell:
     params:
         model=lambda w: base_model(),
         version=VERSION,
-    priority: 1000  # the report waits for it (see rule figure)
+    priority: 1000  # the report waits for it (see the figure rules)
     log:
         "results/logs/modal/campbell.log",
+    benchmark:
+        "results/benchmarks/modal/campbell.tsv"
     script:
         "../scripts/modal_campbell.py"
 

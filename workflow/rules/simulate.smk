@@ -16,6 +16,8 @@ rule warm_numba:
         "results/.numba_cache/warm.txt",
     log:
         "results/logs/warm_numba.log",
+    benchmark:
+        "results/benchmarks/warm_numba.tsv"
     params:
         version=VERSION,
     # first of all, beside the jobs that need no kernel (D18)

@@ -45,7 +45,9 @@ rule waterfall:
         axis=lambda w: experiments.sweep_axis(w.sweep),
         chunked=lambda w: STORE[w.sweep] == "summary",
         version=VERSION,
-    priority: 1000  # as soon as its spectra are there (see rule figure)
+    # as soon as its spectra are there, before the figure jobs that are ready (1000): a
+    # waterfall takes a second or two, and its figures must not be left for the end
+    priority: 2000
     log:
         "results/logs/waterfall/{sweep}.log",
     benchmark:

@@ -84,6 +84,23 @@ FIGURES: tuple[FigureSpec, ...] = (
 BY_NAME = {f.name: f for f in FIGURES}
 
 
+def jobs(figures: tuple[FigureSpec, ...] = FIGURES) -> dict[str, tuple[str, ...]]:
+    """The figures drawn by one process each, by job label: those that read the same inputs
+    (the same runs, waterfalls and model: Figures 4 and 5, a 3D spectrum and its colour
+    map, the three schematics) go together, so that a job pays matplotlib's start-up, the
+    reading of its files and the layout of the labels they share once. The label is
+    ``figNN`` or ``figNN_MM`` (the first and last number), e.g. ``fig04_05``."""
+    groups: dict[tuple[Any, ...], list[FigureSpec]] = {}
+    for f in figures:
+        groups.setdefault((f.runs, f.waterfalls, f.model), []).append(f)
+    out = {}
+    for members in groups.values():
+        first, last = members[0].number, members[-1].number
+        label = f"fig{first:02d}" if first == last else f"fig{first:02d}_{last:02d}"
+        out[label] = tuple(f.name for f in members)
+    return out
+
+
 def draw(name: str, inputs: Inputs) -> Any:
     """The matplotlib Figure ``name`` (a key of :data:`BY_NAME`) drawn from ``inputs``."""
     spec = BY_NAME[name]
@@ -96,3 +113,4 @@ def render(name: str, inputs: Inputs, outputs: list[str | Path]) -> None:
     from .style import save
 
     save(draw(name, inputs), outputs)
+

@@ -16,6 +16,7 @@ import matplotlib.pyplot as plt
 from matplotlib.figure import Figure
 
 from ..atomic import replacing
+from . import mathcache
 
 DPI = 200  #: raster resolution of the PNG files (dots per inch)
 
@@ -35,6 +36,7 @@ RC = {
     "axes.formatter.use_mathtext": True,
 }
 plt.rcParams.update(RC)
+mathcache.install()  # each label laid out once per dpi, not once per renderer
 
 #: metadata that would make two renderings of the same data differ is left out
 _METADATA = {
