@@ -211,3 +211,22 @@ def test_snakemake_dry_run_stops_at_a_bad_experiment_file(tmp_path: Path) -> Non
         "mesh, rotational or cage frequency"
     ], r.stderr
     assert "Traceback" not in r.stderr and "Job stats" not in r.stdout
+
+
+def test_a_points_configuration_is_a_copy_of_its_own() -> None:
+    """config() hands out a deep copy: editing one (as a caller may) changes neither the
+    next call's values nor another point's; the copy equals copy.deepcopy's."""
+    import copy
+
+    p, q = E.points("speed")[:2]
+    a = E.config(p)
+    assert a == copy.deepcopy(E._config(p)) and a is not E._config(p)
+    a["model"]["n1"] = -1.0
+    a["model"]["gear1"]["rho"] = -1.0
+    a["solver"].clear()
+    assert E.config(p)["model"]["n1"] > 0 and E.config(p)["model"]["gear1"]["rho"] > 0
+    assert E.config(p)["solver"] and E.config(q)["model"]["gear1"]["rho"] > 0
+    nested = {"a": [1, {"b": [2.0, None, "c", True]}], "t": (1, [2])}
+    got = E._copy(nested)
+    assert got == nested and got["a"][1]["b"] is not nested["a"][1]["b"]
+    assert got["t"][1] is not nested["t"][1]  # other types: copy.deepcopy

@@ -87,12 +87,13 @@ def _top_level(tree: ast.Module) -> ast.Module:
     return ast.Module(body=strip(tree.body), type_ignores=[])
 
 
-def _root_deps(target: str, root: Path) -> tuple[str, set[str]]:
+@cache
+def _root_deps(target: str, root: Path) -> tuple[str, frozenset[str]]:
     """(module, its direct package imports) of a root: a module, or ``module.function``:
     the module's top-level imports, those inside the function and inside the functions of
-    the module it calls by name."""
+    the module it calls by name (cached: the Snakefile asks for the same roots often)."""
     if module_path(target, root) is not None:
-        return target, set(_module_deps(target, root))
+        return target, _module_deps(target, root)
     module, _, func = target.rpartition(".")
     path = module_path(module, root)
     if path is None:
@@ -110,7 +111,7 @@ def _root_deps(target: str, root: Path) -> tuple[str, set[str]]:
         done.add(name)
         deps |= _imported(defs[name], module, path, root)
         todo += [n.id for n in ast.walk(defs[name]) if isinstance(n, ast.Name) and n.id in defs]
-    return module, deps
+    return module, frozenset(deps)
 
 
 def code_modules(*targets: str, root: Path = PACKAGE_DIR) -> list[str]:
