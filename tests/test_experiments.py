@@ -132,6 +132,25 @@ def test_config_yaml_is_omegaconfs_text(name: str) -> None:
         assert E.config_yaml(p) == OmegaConf.to_yaml(OmegaConf.create(E.config(p)))
 
 
+def test_a_chunk_reads_back_the_values_of_yaml_safe_load() -> None:
+    """A chunk reads each point's configuration with libyaml's loader (config.from_yaml):
+    the same values, of the same types, as yaml.safe_load, for every experiment's points
+    (40 or so of each, spread over the sweep), and the configuration itself."""
+    import yaml
+
+    from gearpipe.config import from_yaml
+
+    for name in E.names():
+        ps = E.points(name)
+        for p in ps[:: max(1, len(ps) // 40)]:
+            text = E.config_yaml(p)
+            got, want = from_yaml(text), yaml.safe_load(text)
+            assert got == want == E.config(p), (name, p.id)
+            assert repr(got) == repr(want)  # types too (1 and 1.0, True and 1 differ here)
+    odd = "a: 1e-5\nb: 1.0e-5\nc: .inf\nd: ~\ne: '007'\nf: [1, 2.5, x]\ng: yes\n"
+    assert repr(from_yaml(odd)) == repr(yaml.safe_load(odd))
+
+
 @pytest.mark.slow
 def test_hydra_multirun_runs_the_same_points(tmp_path: Path) -> None:
     """``python -m gearpipe.simulate -m experiment=eccentricity`` runs exactly the jobs that

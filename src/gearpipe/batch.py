@@ -77,10 +77,9 @@ def simulate_chunk(
     files the chunk wrote are removed and its error is raised with a note naming the
     point. Returns, per point, the seconds of simulation and of writing.
     """
-    import yaml
-
     from . import dataset, storage
     from . import simulate as sim
+    from .config import from_yaml
     from .integrity import sidecar
 
     storage.check_kind(store)
@@ -91,7 +90,7 @@ def simulate_chunk(
 
     def one(i: int) -> dict[str, float]:
         t0 = time.perf_counter()
-        ds = sim.run(yaml.safe_load(configs[i]))
+        ds = sim.run(from_yaml(configs[i]))
         extra = also[1](ds) if also else None
         kept = storage.kept(ds, store)
         t1 = time.perf_counter()
@@ -141,11 +140,10 @@ def simulate_summary_chunk(
     error is raised with a note naming the point. Returns, per point, the seconds of its
     simulation and its share of writing the chunk.
     """
-    import yaml
-
     from . import dataset, stack, storage
     from . import simulate as sim
     from . import spectra as sp
+    from .config import from_yaml
 
     if len(configs) != len(ids):
         raise ValueError("simulate_summary_chunk: one point id per configuration")
@@ -153,7 +151,7 @@ def simulate_summary_chunk(
     def one(i: int) -> tuple[Any, Any, float]:
         t0 = time.perf_counter()
         try:
-            run = sim.run(yaml.safe_load(configs[i]))
+            run = sim.run(from_yaml(configs[i]))
             got = storage.summary(run), _float32(sp.spectrum(run, settings))
         except Exception as e:
             e.add_note(f"in point {ids[i]} of the chunk written to {output}")
