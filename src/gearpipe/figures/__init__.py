@@ -113,4 +113,3 @@ def render(name: str, inputs: Inputs, outputs: list[str | Path]) -> None:
     from .style import save
 
     save(draw(name, inputs), outputs)
-

@@ -60,8 +60,3 @@ def install() -> bool:
     MathTextParser._parse_cached = _parse_cached  # type: ignore[method-assign]
     return True
 
-
-def uninstall() -> None:
-    """Give matplotlib its own per-parser cache back (and empty the shared one)."""
-    MathTextParser._parse_cached = ORIGINAL  # type: ignore[method-assign]
-    _layout.cache_clear()
