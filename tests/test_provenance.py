@@ -14,6 +14,7 @@ import textwrap
 from pathlib import Path
 
 import pytest
+from test_workflow import FIGURE_RULE
 
 from gearpipe import provenance as P
 
@@ -201,7 +202,7 @@ def test_every_rule_takes_its_derived_code_inputs(tmp_path: Path) -> None:
         if m is None:
             continue
         rule = re.sub(r"^(simulate|spectrum)_\w+_\d+_\d+$", r"\1", m.group(1))  # chunk rules
-        rule = re.sub(r"^figure_fig\d\d(_\d\d)?$", "figure", rule)  # figure jobs
+        rule = FIGURE_RULE.sub(r"\1", rule)  # figure jobs: figure_<label>
         if rule not in RULE_FUNCTIONS:
             continue
         inputs = re.search(r"^\s+input: (.*)$", block, re.M)
