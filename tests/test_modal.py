@@ -121,10 +121,14 @@ def test_torsional_chain_alone_against_its_characteristic_polynomial(base_model)
 
 
 def test_reference_point_agrees_with_the_existing_linearisation(base_model, base_p, q_eq):
-    """Cage angles 0 reproduce linear.modes (the t = 0 linearisation) and its equilibrium."""
+    """Cage angles 0 reproduce linear.modes (the t = 0 linearisation) and its equilibrium:
+    the elastic modes to 1e-7; the rigid-body mode is zero in both up to rounding (linear.modes
+    takes the root of an eigenvalue of about 1e-16 of the largest, clipped at 0 if negative)."""
     pm = modal.point_modes(base_p, 0.0, 0.0, q_eq)
     assert np.allclose(pm.q_eq, q_eq, rtol=0, atol=1e-15)
-    assert np.allclose(pm.frequency, modes(q_eq, base_p).frequencies, rtol=1e-7, atol=1e-6)
+    lin = modes(q_eq, base_p).frequencies
+    assert np.allclose(pm.frequency[1:], lin[1:], rtol=1e-7, atol=1e-6)
+    assert abs(pm.frequency[0]) < 1e-4 and abs(lin[0]) < 1e-4 < lin[1]
 
 
 # --- against the full nonlinear model ---------------------------------------------------

@@ -110,7 +110,13 @@ for _nb in range(1, NB_MAX + 1):
         PITCH_SIN[_nb, _j] = math.sin(2.0 * math.pi * _j / _nb)
 
 
-@njit(cache=True, inline="always")
+#: fastmath flags of the ball sum (:func:`bearing_force`) alone: reassociation (the sum in
+#: SIMD lanes), no signed zeros, fused multiply-add; no flag that assumes finite values, so
+#: a diverging state still reaches the guard of :func:`rk4_steps` as inf or NaN
+BALL_SUM_FLAGS = {"reassoc", "nsz", "contract"}
+
+
+@njit(cache=True, fastmath=BALL_SUM_FLAGS)
 def bearing_force(
     xb: float, yb: float, c0: float, s0: float, nb: int, kb: float, gamma0: float
 ) -> tuple[float, float]:  # fmt: skip
@@ -122,6 +128,12 @@ def bearing_force(
     phasors (``PITCH_COS``, ``PITCH_SIN``): no per-ball trigonometry and no recurrence, so
     the balls are independent of each other. The force is summed in the cage frame and
     rotated back. Returns (Fx, Fy).
+
+    Branch-free (a ball out of contact adds a zero force) and compiled with the fastmath
+    flags of :data:`BALL_SUM_FLAGS`, so that LLVM sums the balls four at a time in SIMD
+    lanes: 0.69 of the sequential sum's time per right-hand side (D19). The order of the
+    sum is then the compiler's, the same for every run on one machine; it agrees with the
+    sequential sum to about 1e-13 of the force (``benchmarks/bench_kernel.py``).
     """
     u = xb * c0 + yb * s0
     w = yb * c0 - xb * s0
@@ -131,10 +143,10 @@ def bearing_force(
         c = PITCH_COS[nb, j]
         s = PITCH_SIN[nb, j]
         d = u * c + w * s - gamma0
-        if d > 0.0:
-            f = kb * d * math.sqrt(d)
-            fu -= f * c
-            fw -= f * s
+        d = d if d > 0.0 else 0.0
+        f = kb * d * math.sqrt(d)
+        fu -= f * c
+        fw -= f * s
     return fu * c0 - fw * s0, fu * s0 + fw * c0
 
 
@@ -221,11 +233,12 @@ def mesh_force(
     return k * delta + cm * ddelta, 1.0
 
 
-# _mesh and _bearing are compiled functions of their own, not inlined by numba: inline=
-# "always" copies a callee's numba IR into each call site and types it again, and the four
-# RK4 stages times these five calls made the cold compile of rk4_steps 11.5 s (now 6.0 s).
-# LLVM inlines _mesh and calls _bearing, one version per literal coordinate index; RK4 runs
-# as fast or faster (bench_kernel.py: 0.85-0.93 of the inlined kernel's time; D18).
+# _mesh, _bearing and bearing_force are compiled functions of their own, not inlined by
+# numba: inline="always" copies a callee's numba IR into each call site and types it again,
+# and the four RK4 stages times these calls made the cold compile of rk4_steps 11.5 s (now
+# about 6 s). _bearing takes and returns scalars: called with the state arrays, its 16 calls
+# a step cost numba's reference counting of each array (the kernel took 1.27 times as long
+# on an AMD EPYC; on the Intel Xeon of D18 it did not show). D18, D19.
 @njit(cache=True)
 def _mesh(
     q: np.ndarray, v: np.ndarray, phi1: float, c1: float, s1: float, c2: float, s2: float,
@@ -346,25 +359,28 @@ def rhs_clocked(
 
     # bearings: shaft reaction + ball forces + damping to the fixed outer ring + gravity;
     # the two bearings of a shaft share the cage angle w_cage tau
-    _bearing(q, v, acc, I_XB1, a1 * fsx1, a1 * fsy1, cc1, sc1, p, P_MB1, g)
-    _bearing(q, v, acc, I_XB2, b1 * fsx1, b1 * fsy1, cc1, sc1, p, P_MB1, g)
-    _bearing(q, v, acc, I_XB3, a2 * fsx2, a2 * fsy2, cc2, sc2, p, P_MB2, g)
-    _bearing(q, v, acc, I_XB4, b2 * fsx2, b2 * fsy2, cc2, sc2, p, P_MB2, g)
+    mb1, cb1, mb2, cb2 = p[P_MB1], p[P_CB1], p[P_MB2], p[P_CB2]
+    nb1, kb1, gam1 = int(p[P_NB1]), p[P_KB1], p[P_GAM1]
+    nb2, kb2, gam2 = int(p[P_NB2]), p[P_KB2], p[P_GAM2]
+    acc[I_XB1], acc[I_YB1] = _bearing(q[I_XB1], q[I_YB1], v[I_XB1], v[I_YB1], a1 * fsx1,
+                                      a1 * fsy1, cc1, sc1, mb1, cb1, nb1, kb1, gam1, g)
+    acc[I_XB2], acc[I_YB2] = _bearing(q[I_XB2], q[I_YB2], v[I_XB2], v[I_YB2], b1 * fsx1,
+                                      b1 * fsy1, cc1, sc1, mb1, cb1, nb1, kb1, gam1, g)
+    acc[I_XB3], acc[I_YB3] = _bearing(q[I_XB3], q[I_YB3], v[I_XB3], v[I_YB3], a2 * fsx2,
+                                      a2 * fsy2, cc2, sc2, mb2, cb2, nb2, kb2, gam2, g)
+    acc[I_XB4], acc[I_YB4] = _bearing(q[I_XB4], q[I_YB4], v[I_XB4], v[I_YB4], b2 * fsx2,
+                                      b2 * fsy2, cc2, sc2, mb2, cb2, nb2, kb2, gam2, g)
 
 
 @njit(cache=True)  # not inlined by numba: see _mesh
 def _bearing(
-    q: np.ndarray, v: np.ndarray, acc: np.ndarray, ix: int, shaft_x: float, shaft_y: float,
-    c0: float, s0: float, p: np.ndarray, base: int, g: float,
-) -> None:  # fmt: skip
-    """Acceleration of the bearing whose x coordinate is q[ix] (y follows): shaft force
-    (N), ball forces, damping to ground; ``base`` = P_MB1 or P_MB2 selects the set."""
-    mb, cb = p[base], p[base + 1]  # the layout keeps mb, cb of a set together
-    off = 0 if base == P_MB1 else _SET2
-    bx, by = bearing_force(q[ix], q[ix + 1], c0, s0, int(p[P_NB1 + off]), p[P_KB1 + off],
-                           p[P_GAM1 + off])  # fmt: skip
-    acc[ix] = (shaft_x + bx - cb * v[ix]) / mb
-    acc[ix + 1] = (shaft_y + by - cb * v[ix + 1]) / mb - g
+    xb: float, yb: float, vx: float, vy: float, shaft_x: float, shaft_y: float, c0: float,
+    s0: float, mb: float, cb: float, nb: int, kb: float, gamma0: float, g: float,
+) -> tuple[float, float]:  # fmt: skip
+    """Acceleration (m/s^2) of a bearing at (xb, yb) (m) moving at (vx, vy) (m/s): shaft
+    force (N), ball forces (:func:`bearing_force`), damping cb to ground, gravity."""
+    bx, by = bearing_force(xb, yb, c0, s0, nb, kb, gamma0)
+    return (shaft_x + bx - cb * vx) / mb, (shaft_y + by - cb * vy) / mb - g
 
 
 @njit(cache=True, nogil=True)
