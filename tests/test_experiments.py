@@ -151,6 +151,33 @@ def test_a_chunk_reads_back_the_values_of_yaml_safe_load() -> None:
     assert repr(from_yaml(odd)) == repr(yaml.safe_load(odd))
 
 
+def test_joined_yaml_items_are_the_dump_of_the_loaded_list() -> None:
+    """A waterfall's ``configs`` are joined from its runs' YAML (gearpipe.yamltext): the
+    text yaml.dump gives for the list of their loaded values (spectra.waterfall's route),
+    for points of every experiment; split again, the items come back; a document with
+    markers is refused rather than indented into another value."""
+    import yaml
+
+    from gearpipe.yamltext import yaml_item, yaml_items
+
+    dumper = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
+    for name in E.names():
+        ps = E.points(name)
+        texts = [E.config_yaml(p) for p in ps[:: max(1, len(ps) // 40)]]
+        items = [yaml_item(t) for t in texts]
+        joined = "".join(items)
+        loaded = [yaml.safe_load(t) for t in texts]
+        assert joined == yaml.dump(loaded, Dumper=dumper, sort_keys=False), name
+        assert yaml_items(joined) == items
+    odd = "a: |\n  two\n  lines\nb:\n- 1\n- {c: 2}\nd: 'x: y'\ne: -1\n"
+    assert yaml.safe_load(yaml_item(odd) * 2) == [yaml.safe_load(odd)] * 2
+    for bad in ("--- a: 1\n", "a: 1\n...\n", "%YAML 1.1\n---\na: 1\n", ""):
+        with pytest.raises(ValueError, match="single YAML mapping"):
+            yaml_item(bad)
+    with pytest.raises(ValueError, match="block list"):
+        yaml_items("a: 1\n")
+
+
 @pytest.mark.slow
 def test_hydra_multirun_runs_the_same_points(tmp_path: Path) -> None:
     """``python -m gearpipe.simulate -m experiment=eccentricity`` runs exactly the jobs that

@@ -180,14 +180,17 @@ def waterfall(spectra: Sequence[xr.Dataset], axis: str) -> xr.Dataset:
     out = out.sortby(axis)
     order = np.argsort(values, kind="stable")
     configs = [yaml.safe_load(str(spectra[i].attrs["config"])) for i in order]
-    return finish_waterfall(out, axis, ref, len(spectra), configs)
+    dumper = getattr(yaml, "CSafeDumper", yaml.SafeDumper)  # libyaml's: the same text, faster
+    return finish_waterfall(out, axis, ref, len(spectra),
+                            yaml.dump(configs, Dumper=dumper, sort_keys=False))
 
 
 def finish_waterfall(out: xr.Dataset, axis: str, axis_attrs: Mapping[str, Any], n: int,
-                     configs: Sequence[Any]) -> xr.Dataset:
+                     configs: str) -> xr.Dataset:
     """The attributes of a waterfall of ``n`` spectra sorted along ``axis``: units and long
     names of the axis and the per-run frequencies (Hz), the driven speed n2 (rpm) beside n1,
-    history, title, CF version, and the runs' resolved ``configs`` in the axis' order."""
+    history, title, CF version, and ``configs``, one YAML document: the list of the runs'
+    resolved configurations in the axis' order."""
     out[axis].attrs = {"units": axis_attrs.get("units", "1"),
                        "long_name": _AXIS_LONG.get(axis, axis_attrs.get("long_name", axis))}
     for f in FREQUENCY_NAMES:
@@ -204,8 +207,7 @@ def finish_waterfall(out: xr.Dataset, axis: str, axis_attrs: Mapping[str, Any], 
     out.attrs["title"] = f"Amplitude spectra versus {axis}"
     out.attrs["sweep_axis"] = axis
     out.attrs["Conventions"] = CONVENTIONS
-    dumper = getattr(yaml, "CSafeDumper", yaml.SafeDumper)  # libyaml's: the same text, faster
-    out.attrs["configs"] = yaml.dump(list(configs), Dumper=dumper, sort_keys=False)
+    out.attrs["configs"] = configs
     out.attrs["configs_note"] = f"one YAML document: the list of the runs' resolved "\
         f"configurations in the order of {axis}; yaml.safe_load(attrs['configs'])[i] is row i"
     return out

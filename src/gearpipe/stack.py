@@ -15,6 +15,8 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+from .yamltext import yaml_item, yaml_items
+
 PathLike = str | os.PathLike[str]
 
 
@@ -104,8 +106,6 @@ def waterfall_of(spectra: Sequence[xr.Dataset], axis: str) -> xr.Dataset:
 
 def _stack(files: Iterable[tuple[Any, _File]], n: int, axis: str) -> xr.Dataset:
     """The waterfall of ``n`` spectra ``(label, file)`` along ``axis``, filled row by row."""
-    import yaml
-
     from . import spectra as sp
 
     if axis not in sp.AXES:
@@ -171,9 +171,8 @@ def _stack(files: Iterable[tuple[Any, _File]], n: int, axis: str) -> xr.Dataset:
     order = np.argsort(values, kind="stable")
     if np.any(order != np.arange(n)):
         out = out.isel({axis: order})
-    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-    docs = [yaml.load(configs[i], Loader=loader) for i in order]
-    return sp.finish_waterfall(out, axis, ref_attrs, n, docs)
+    text = "".join(yaml_item(configs[i]) for i in order)
+    return sp.finish_waterfall(out, axis, ref_attrs, n, text)
 
 
 def merge(paths: Sequence[PathLike], axis: str) -> xr.Dataset:
@@ -184,8 +183,6 @@ def merge(paths: Sequence[PathLike], axis: str) -> xr.Dataset:
     Rows are concatenated and sorted along ``axis``; a coordinate is scalar where every
     row shares its value, else along ``axis``; attributes that differ between chunks are
     dropped (as between spectra), and the resolved configurations follow their rows."""
-    import yaml
-
     from . import dataset
     from . import spectra as sp
 
@@ -209,10 +206,11 @@ def merge(paths: Sequence[PathLike], axis: str) -> xr.Dataset:
                 out = out.assign_coords({c: ((), vals[0], out[c].attrs)})
     if len(np.unique(out[axis].values)) != n:
         raise ValueError(f"two runs of the sweep share {axis} = a value")
-    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-    configs = [c for p in parts for c in yaml.load(p.attrs["configs"], Loader=loader)]
+    items = [c for p in parts for c in yaml_items(str(p.attrs["configs"]))]
+    if len(items) != n:
+        raise ValueError(f"the chunks hold {len(items)} configurations for {n} rows")
     order = np.argsort(out[axis].values, kind="stable")
     if np.any(order != np.arange(n)):
         out = out.isel({axis: order})
     axis_attrs = dict(parts[0][axis].attrs)
-    return sp.finish_waterfall(out, axis, axis_attrs, n, [configs[i] for i in order])
+    return sp.finish_waterfall(out, axis, axis_attrs, n, "".join(items[i] for i in order))
