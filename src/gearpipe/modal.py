@@ -355,8 +355,10 @@ def compute(model: Mapping[str, Any], settings: ModeSettings) -> xr.Dataset:
             sh = sh * np.sign(np.einsum("ij,ik,kj->j", prev.shapes, pm.system.M, sh))
         pm = PointModes(pm.q_eq, pm.system, pm.frequency[order], sh,
                         pm.damped_frequency[order], pm.damping_ratio[order])  # fmt: skip
-        if ref is None:  # the reference signs: largest displacement positive
-            big = np.argmax(np.abs(pm.shapes * scale[:, None]), axis=0)
+        if ref is None:  # the reference signs: largest displacement positive; of two
+            # equal by symmetry (a bearing pair), the first, not the one rounding favours
+            mag = np.abs(pm.shapes * scale[:, None])
+            big = np.argmax(mag >= (1.0 - 1e-6) * mag.max(axis=0), axis=0)
             sign = np.sign(pm.shapes[big, np.arange(n)])
             pm = PointModes(pm.q_eq, pm.system, pm.frequency, pm.shapes * sign,
                             pm.damped_frequency, pm.damping_ratio)  # fmt: skip
