@@ -19,8 +19,10 @@ for _label, _names in FIGURE_JOBS.items():
                                             else {}),
             version=VERSION,
         # as soon as its inputs are there, after the runs and spectra of the longest chains
-        # (1000 + points): the end of the workflow waits for no figure drawn late
-        priority: 1000
+        # (1000 + points): the end of the workflow waits for no figure drawn late; the 3D
+        # spectra (a waterfall's figures, 6-7 s, the longest jobs) before the other figure
+        # and modal jobs (2-6 s): the longest first, so that none is left alone at the end
+        priority: 1001 if any(FIGURES[n].waterfalls for n in _names) else 1000
         log:
             f"results/logs/figures/{_label}.log",
         benchmark:
