@@ -176,6 +176,7 @@ def test_joined_yaml_items_are_the_dump_of_the_loaded_list() -> None:
             yaml_item(bad)
     with pytest.raises(ValueError, match="block list"):
         yaml_items("a: 1\n")
+    assert yaml.safe_load(yaml_item("a: 1") + yaml_item("b: 2")) == [{"a": 1}, {"b": 2}]
 
 
 @pytest.mark.slow

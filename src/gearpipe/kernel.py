@@ -131,7 +131,8 @@ def bearing_force(
 
     Branch-free (a ball out of contact adds a zero force) and compiled with the fastmath
     flags of :data:`BALL_SUM_FLAGS`, so that LLVM sums the balls four at a time in SIMD
-    lanes: 0.69 of the sequential sum's time per right-hand side (D19). The order of the
+    lanes (with :func:`_bearing` on scalars, 0.69 of the previous kernel's time per
+    right-hand side in RK4 on an AMD EPYC, D19). The order of the
     sum is then the compiler's, the same for every run on one machine; it agrees with the
     sequential sum to about 1e-13 of the force (``benchmarks/bench_kernel.py``).
     """
