@@ -88,7 +88,6 @@ NPARAM = len(PARAM_NAMES)
 #: set II's entries mirror set I's, so the kernel reaches them as set I + _SET2
 _SET2 = P_KB2 - P_KB1
 assert (P_GAM2, P_NB2, P_WC2) == tuple(i + _SET2 for i in (P_GAM1, P_NB1, P_WC1))
-assert P_CB1 == P_MB1 + 1 and P_CB2 == P_MB2 + 1
 
 #: auxiliary outputs of :func:`forces`: mesh force and the ball forces on each inner ring (N)
 #: then the instantaneous mesh stiffness (N/m) and the contact state (1 drive side, 0
